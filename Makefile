@@ -1,0 +1,55 @@
+# Two commands on a fresh machine (CPython 3.11 + pip + make):
+#   make demo   -- set up .venv and print a b(theta) table of the default disk
+#   make test   -- set up .venv and run the default test suite
+# The venv is rebuilt whenever pyproject.toml or constraints.txt change (the stamp is keyed on
+# their content, not on timestamps, so a fresh clone and an edited checkout behave the same).
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+BIN    := $(VENV)/bin
+KEY    := $(shell cat pyproject.toml constraints.txt | sha256sum | cut -c1-16)
+STAMP  := $(VENV)/.installed-$(KEY)
+
+.PHONY: setup demo test test-slow test-all lint bench figures paper-check clean
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml constraints.txt
+	rm -rf $(VENV)
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/heundisk disks
+
+# pytest exits 5 when it collects no test: that is a failure here, not a pass.
+define run_pytest
+	@$(BIN)/python -m pytest $(1); rc=$$?; \
+	if [ $$rc -eq 5 ]; then echo "pytest collected no tests: failing" >&2; exit 1; fi; exit $$rc
+endef
+
+test: $(STAMP)
+	$(call run_pytest,-q)
+
+test-slow: $(STAMP)
+	$(call run_pytest,-q -m slow)
+
+test-all: $(STAMP)
+	$(call run_pytest,-q -m "")
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_frobenius.py
+
+figures: $(STAMP)
+	$(BIN)/python scripts/make_figures.py
+
+paper-check: $(STAMP)
+	$(BIN)/python scripts/write_paper_check.py
+
+clean:
+	rm -rf $(VENV) build dist *.egg-info
