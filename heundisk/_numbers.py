@@ -16,7 +16,7 @@ import mpmath
 
 from .errors import ParameterError
 
-__all__ = ["DPS_MAX", "DPS_MIN", "check_dps", "to_fraction"]
+__all__ = ["DPS_MAX", "DPS_MIN", "check_dps", "parse_theta", "to_fraction"]
 
 DPS_MIN = 1
 DPS_MAX = 10000
@@ -113,3 +113,95 @@ def check_dps(dps: object, name: str = "dps") -> int:
     if isinstance(dps, bool) or not isinstance(dps, int) or not DPS_MIN <= dps <= DPS_MAX:
         raise ParameterError(name, dps, f"an integer in [{DPS_MIN}, {DPS_MAX}]")
     return dps
+
+
+_ALLOWED_THETA = "0 < theta <= pi/2"
+
+
+def _eval_expr(text: str) -> mpmath.mpf:
+    """Evaluate an arithmetic expression of numbers and ``pi`` in the current mpmath context."""
+    import ast
+
+    def ev(node: ast.AST) -> mpmath.mpf:
+        if isinstance(node, ast.Expression):
+            return ev(node.body)
+        if isinstance(node, ast.Constant) and isinstance(node.value, int | float):
+            # re-read the literal from the source text so that "0.1" is the decimal 1/10
+            return _literal(ast.get_source_segment(text, node) or repr(node.value))
+        if isinstance(node, ast.Name) and node.id == "pi":
+            return +mpmath.pi
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.UAdd | ast.USub):
+            v = ev(node.operand)
+            return v if isinstance(node.op, ast.UAdd) else -v
+        if isinstance(node, ast.BinOp) and isinstance(
+            node.op, ast.Add | ast.Sub | ast.Mult | ast.Div
+        ):
+            a, b = ev(node.left), ev(node.right)
+            if isinstance(node.op, ast.Add):
+                return a + b
+            if isinstance(node.op, ast.Sub):
+                return a - b
+            if isinstance(node.op, ast.Mult):
+                return a * b
+            if b == 0:
+                raise ZeroDivisionError
+            return a / b
+        raise ValueError("unsupported expression")
+
+    return ev(ast.parse(text, mode="eval"))
+
+
+def _literal(text: str) -> mpmath.mpf:
+    q = Fraction(text)
+    return mpmath.mpf(q.numerator) / q.denominator
+
+
+def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
+    """Read a tilt θ at `dps` digits and check that it lies in (0, π/2].
+
+    Parameters
+    ----------
+    value : str, int, Fraction, float or mpmath.mpf
+        Strings may use ``pi`` and ``+ - * /``: ``"pi/6"``, ``"pi/2 - 1e-9"``, ``"0.3"``. Decimal
+        literals are read exactly, then rounded once to `dps` digits.
+    dps : int
+        Working precision of the returned number (callers add their guard digits).
+    name : str
+        The parameter's name in error messages.
+
+    Returns
+    -------
+    mpmath.mpf
+
+    Raises
+    ------
+    ParameterError
+        If `value` is not a number or lies outside (0, π/2].
+
+    Examples
+    --------
+    >>> mpmath.nstr(parse_theta("pi/6", 30), 30)
+    '0.523598775598298873077107230547'
+    >>> parse_theta("2.0", 15)
+    Traceback (most recent call last):
+    ...
+    heundisk.errors.ParameterError: theta must satisfy 0 < theta <= pi/2, got 2.0
+    """
+    check_dps(dps)
+    with mpmath.workdps(dps):
+        if isinstance(value, str):
+            text = value.strip()
+            try:
+                theta = _eval_expr(text)
+            except (ValueError, SyntaxError, ZeroDivisionError, TypeError):
+                raise ParameterError(name, text, "a number or an expression in pi") from None
+        elif isinstance(value, mpmath.mpf):
+            theta = +value
+        else:
+            q = to_fraction(value, name)
+            theta = mpmath.mpf(q.numerator) / q.denominator
+        if not mpmath.isfinite(theta):
+            raise ParameterError(name, value, "a finite real number")
+        if not 0 < theta <= mpmath.pi / 2:
+            raise ParameterError(name, value, _ALLOWED_THETA)
+        return theta
