@@ -50,7 +50,216 @@ def _cmd_disks(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks]
+DEFAULT_DISK = "euler-toy"
+DEFAULT_GRID = "pi/36:pi/2:18"
+
+
+def _add_disk_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("disk (a preset, or alpha/beta/e; default euler-toy)")
+    g.add_argument("--disk", default=None, help="preset: thin, hoop, cylinder, euler-toy, quarter")
+    g.add_argument("--alpha", default=None, help="I1/(M r^2), read exactly (7/27, 0.3, 1e-3)")
+    g.add_argument("--beta", default=None, help="I3/(M r^2), 0 < beta <= 2 alpha")
+    g.add_argument("--e", default=None, help="thickness / rim radius, e >= 0")
+
+
+def _add_solution_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("solution (b1 by default, b2, or a physical initial state)")
+    g.add_argument(
+        "--solution",
+        choices=("regular", "log"),
+        default=None,
+        help="regular: b1 (b1 -> 1 as theta -> 0); log: b2 (the logarithmic one)",
+    )
+    g.add_argument("--theta0", default=None, help="tilt of the initial state (pi/3, 1.2)")
+    g.add_argument("--b0", default=None, help="precession rate dphi/dt at theta0")
+    g.add_argument("--v0", default=None, help="spin dpsi/dt at theta0")
+
+
+def _disk_from_args(args: argparse.Namespace):
+    from .errors import ParameterError
+    from .parameters import Disk
+
+    if args.disk is not None:
+        if args.alpha is not None or args.beta is not None:
+            raise ParameterError("--disk", args.disk, "not given together with --alpha/--beta")
+        if args.disk != "cylinder" and args.e is not None:
+            raise ParameterError(
+                "--e",
+                args.e,
+                f"only with --disk cylinder or --alpha/--beta (the preset {args.disk!r} fixes e)",
+            )
+        return Disk.preset(args.disk, e=args.e)
+    if args.alpha is None and args.beta is None:
+        if args.e is not None:
+            raise ParameterError("--e", args.e, "given with --alpha and --beta, or --disk cylinder")
+        return Disk.preset(DEFAULT_DISK)
+    if args.alpha is None or args.beta is None:
+        missing = "--alpha" if args.alpha is None else "--beta"
+        raise ParameterError(missing, "nothing", "given whenever --alpha or --beta is")
+    return Disk(
+        _opt(args.alpha, "--alpha"),
+        _opt(args.beta, "--beta"),
+        _opt(args.e if args.e is not None else "0", "--e"),
+    )
+
+
+def _opt(text: str, option: str):
+    """Read an option's number exactly, renaming the parameter in errors to the option."""
+    from ._numbers import to_fraction
+
+    return to_fraction(text, option)
+
+
+def _solution_from_args(args: argparse.Namespace):
+    from .errors import ParameterError
+    from .solve import InitialState
+
+    state = {"--theta0": args.theta0, "--b0": args.b0, "--v0": args.v0}
+    given = [k for k, v in state.items() if v is not None]
+    if not given:
+        return args.solution or "regular"
+    if args.solution is not None:
+        raise ParameterError("--solution", args.solution, "not given with --theta0/--b0/--v0")
+    if len(given) != 3:
+        missing = [k for k in state if k not in given]
+        raise ParameterError(
+            missing[0], "nothing", "given with " + ", ".join(given) + " (a state needs all three)"
+        )
+    return InitialState(args.theta0, _opt(args.b0, "--b0"), _opt(args.v0, "--v0"))
+
+
+def _add_table(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "table",
+        help="print a table of b(theta), db/dtheta and v0(theta)",
+        description="Tables of the precession rate b(theta) of Eq. (21).",
+    )
+    _add_disk_options(p)
+    _add_solution_options(p)
+    p.add_argument(
+        "--theta",
+        default=DEFAULT_GRID,
+        help=f"values and START:STOP:N ranges, comma-separated (default {DEFAULT_GRID})",
+    )
+    p.add_argument(
+        "--method",
+        choices=("heun", "hypergeometric", "ode", "all"),
+        default="heun",
+        help="heun (default), hypergeometric, ode, or all three with agreeing digits",
+    )
+    p.add_argument("--dps", type=int, default=16, help="significant digits, all correct (16)")
+    p.add_argument("--format", choices=FORMATS, default="csv", help="csv (default), json, markdown")
+    p.add_argument("--output", default=None, help="write to FILE (atomically) instead of stdout")
+    p.set_defaults(handler=_cmd_table)
+
+
+def _cmd_table(args: argparse.Namespace) -> int:
+    from ._numbers import check_dps
+    from .grid import parse_grid
+    from .output import write_atomically
+
+    dps = check_dps(args.dps, "--dps")
+    disk = _disk_from_args(args)
+    solution = _solution_from_args(args)
+    thetas = parse_grid(args.theta, dps + 10)
+    if args.output is not None:
+        _check_writable(args.output)
+    text, ok = _table_text(disk, solution, thetas, args.method, dps, args.format)
+    if args.output is None:
+        sys.stdout.write(text)
+    else:
+        write_atomically(args.output, text)
+    if not ok:
+        print("heundisk: methods disagree beyond --dps (see the digits column)", file=sys.stderr)
+        return 1
+    return 0
+
+
+def _check_writable(path: str) -> None:
+    import os
+
+    from .errors import ParameterError
+
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder) or not os.access(folder, os.W_OK) or os.path.isdir(path):
+        raise ParameterError("--output", path, "a file in an existing, writable folder")
+
+
+def _progress(total: int):
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total,
+        file=sys.stderr,
+        delay=1.0,
+        leave=False,
+        unit="pt",
+        disable=not sys.stderr.isatty(),
+    )
+
+
+def _table_text(disk, solution, thetas, method, dps, fmt) -> tuple[str, bool]:
+    from .solve import METHODS, Table, solve
+
+    methods = METHODS if method == "all" else (method,)
+    tables: dict[str, Table] = {}
+    chunk = 64
+    with _progress(len(thetas) * len(methods)) as bar:
+        for m in methods:
+            parts = []
+            for i in range(0, len(thetas), chunk):
+                parts.append(
+                    solve(disk, thetas[i : i + chunk], solution=solution, method=m, dps=dps)
+                )
+                bar.update(len(thetas[i : i + chunk]))
+            tables[m] = _concat(parts)
+    first = tables[methods[0]]
+    columns = ["theta", "b", "db_dtheta", "v0"]
+    rows = [list(r) for r in first.rows()]
+    ok = True
+    if method == "all":
+        from .verify import agreeing_digits
+
+        columns.append("digits")
+        for i, row in enumerate(rows):
+            digits = min(
+                agreeing_digits([getattr(tables[m], col)[i] for m in methods], dps)
+                for col in ("b", "db_dtheta", "v0")
+            )
+            row.append(str(digits))
+            ok = ok and digits >= dps
+    meta = _meta(disk, solution, method, dps, first.backends)
+    return render(columns, rows, fmt, meta), ok
+
+
+def _concat(parts):
+    first = parts[0]
+    for other in parts[1:]:
+        for col in ("theta", "b", "db_dtheta", "v0"):
+            getattr(first, col).extend(getattr(other, col))
+    return first
+
+
+def _meta(disk, solution, method, dps, backends) -> dict:
+    sol = solution if isinstance(solution, str) else {"initial_state": solution.describe()}
+    return {
+        "version": __version__,
+        "disk": {
+            "name": disk.name,
+            "alpha": str(disk.alpha),
+            "beta": str(disk.beta),
+            "e": str(disk.e),
+            "gamma": str(disk.gamma),
+            "delta": str(disk.delta),
+        },
+        "solution": sol,
+        "method": method,
+        "dps": dps,
+        "backends": backends,
+    }
+
+
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks, _add_table]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,79 @@
+"""Grids of tilt values: ``"0.1:1.5:15,pi/2"`` — lists of values and ``START:STOP:N`` ranges."""
+
+from __future__ import annotations
+
+import mpmath
+
+from ._numbers import check_dps, parse_theta
+from .errors import ParameterError
+
+__all__ = ["parse_grid"]
+
+_MAX_POINTS = 1_000_000
+
+
+def parse_grid(text: str, dps: int, name: str = "--theta") -> list[mpmath.mpf]:
+    """Read a comma-separated list of tilts and ranges into mpf values at `dps` digits.
+
+    Parameters
+    ----------
+    text : str
+        Items separated by commas; each item is a value (``"pi/6"``, ``"0.3"``) or a range
+        ``START:STOP:N`` of N equally spaced points with both ends included (N >= 2, or N = 1
+        when START = STOP). Every point must lie in (0, π/2].
+    dps : int
+        Working precision of the returned values.
+    name : str
+        The option's name in error messages.
+
+    Returns
+    -------
+    list of mpmath.mpf
+        The points, in the order given.
+
+    Raises
+    ------
+    ParameterError
+        On a malformed item, a bad N, or a point outside (0, π/2].
+
+    Examples
+    --------
+    >>> [mpmath.nstr(x, 4) for x in parse_grid("0.1:0.5:3,pi/2", 20)]
+    ['0.1', '0.3', '0.5', '1.571']
+    >>> parse_grid("0.1:0.5", 20)
+    Traceback (most recent call last):
+    ...
+    heundisk.errors.ParameterError: --theta must satisfy a value or a range ... got '0.1:0.5'
+    """
+    check_dps(dps)
+    if not isinstance(text, str) or not text.strip():
+        raise ParameterError(name, repr(text), "a non-empty list of values or START:STOP:N ranges")
+    points: list[mpmath.mpf] = []
+    for item in text.split(","):
+        item = item.strip()
+        if not item:
+            raise ParameterError(name, repr(text), "comma-separated items, none empty")
+        parts = item.split(":")
+        if len(parts) == 1:
+            points.append(parse_theta(item, dps, name))
+            continue
+        if len(parts) != 3:
+            raise ParameterError(name, repr(item), "a value or a range START:STOP:N")
+        start = parse_theta(parts[0], dps, name)
+        stop = parse_theta(parts[1], dps, name)
+        try:
+            count = int(parts[2])
+        except ValueError:
+            raise ParameterError(name, repr(item), "START:STOP:N with N an integer >= 2") from None
+        if count < 1 or (count == 1 and start != stop):
+            raise ParameterError(name, repr(item), "START:STOP:N with N an integer >= 2")
+        if len(points) + count > _MAX_POINTS:
+            raise ParameterError(name, repr(item), f"at most {_MAX_POINTS} points in all")
+        with mpmath.workdps(dps):
+            if count == 1:
+                points.append(start)
+            else:
+                step = (stop - start) / (count - 1)
+                points.extend(start + k * step for k in range(count - 1))
+                points.append(stop)  # the end exactly, not start + (N-1)*step
+    return points
