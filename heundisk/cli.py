@@ -18,6 +18,13 @@ from .output import FORMATS, render
 __all__ = ["build_parser", "main"]
 
 
+class _Parser(argparse.ArgumentParser):
+    """An argparse parser whose usage errors are one line on stderr, exit status 2."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"heundisk: error: {message}\n")
+
+
 def _add_disks(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("disks", help="list the preset disks with alpha, beta, e, gamma, delta")
     p.add_argument("--dps", type=int, default=16, help="digits of the rounded values (default 16)")
@@ -270,12 +277,12 @@ def build_parser() -> argparse.ArgumentParser:
     >>> build_parser().parse_args(["disks", "--dps", "30"]).dps
     30
     """
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="heundisk",
         description="Special-function solutions of the Euler's disk equation (21) for b(theta).",
     )
     parser.add_argument("--version", action="version", version=f"heundisk {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for add in COMMANDS:
         add(sub)
     return parser

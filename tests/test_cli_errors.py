@@ -1,0 +1,79 @@
+"""Every bad input of `heundisk table`: one line on stderr naming the option, exit 2, no file."""
+
+import subprocess
+import sys
+
+import pytest
+
+GOOD = ["table", "--theta", "0.5"]
+
+
+def run(*args, cwd=None):
+    return subprocess.run(
+        [sys.executable, "-m", "heundisk", *args],
+        capture_output=True,
+        text=True,
+        check=False,
+        cwd=cwd,
+    )
+
+
+CASES = [
+    (["table", "--theta", "2.0"], "--theta must satisfy 0 < theta <= pi/2, got 2.0"),
+    (["table", "--theta", "0"], "--theta must satisfy 0 < theta <= pi/2, got 0"),
+    (["table", "--theta=-pi/4"], "--theta must satisfy 0 < theta <= pi/2, got -pi/4"),
+    (["table", "--theta", "0.1:0.5"], "--theta must satisfy a value or a range START:STOP:N"),
+    (["table", "--theta", "0.1:0.5:x"], "START:STOP:N with N an integer >= 2, got '0.1:0.5:x'"),
+    (["table", "--theta", "0.1:0.5:0"], "START:STOP:N with N an integer >= 2"),
+    (["table", "--theta", "0.1,,0.3"], "comma-separated items, none empty"),
+    (["table", "--theta", "nan"], "--theta must satisfy a number or an expression in pi, got nan"),
+    (["table", "--theta", "0.1:3:4"], "--theta must satisfy 0 < theta <= pi/2, got 3"),
+    (["table", "--disk", "penny"], "disk must satisfy one of cylinder, euler-toy, hoop"),
+    (["table", "--alpha", "0", "--beta", "1/2"], "alpha must satisfy alpha > 0, got 0"),
+    (["table", "--alpha", "-1", "--beta", "1/2"], "alpha must satisfy alpha > 0, got -1"),
+    (["table", "--alpha", "1/4", "--beta", "0.6"], "beta must satisfy 0 < beta <= 2*alpha = 1/2"),
+    (["table", "--alpha", "1/4", "--beta", "1/2", "--e", "-0.1"], "e must satisfy e >= 0"),
+    (["table", "--alpha", "nan", "--beta", "1/2"], "--alpha must satisfy a finite real number"),
+    (["table", "--alpha", "1/4", "--beta", "inf"], "--beta must satisfy a finite real number"),
+    (["table", "--alpha", "1/4"], "--beta must satisfy given whenever --alpha or --beta is"),
+    (["table", "--disk", "thin", "--alpha", "1/4"], "--disk must satisfy not given together"),
+    (["table", "--disk", "thin", "--e", "0.1"], "--e must satisfy only with --disk cylinder"),
+    (["table", "--disk", "cylinder", "--e", "-1"], "e must satisfy e >= 0, got -1"),
+    (["table", "--dps", "0"], "--dps must satisfy an integer in [1, 10000], got 0"),
+    (["table", "--dps", "10001"], "--dps must satisfy an integer in [1, 10000], got 10001"),
+    (["table", "--dps", "ten"], "argument --dps: invalid int value: 'ten'"),
+    (["table", "--theta0", "1.2"], "--b0 must satisfy given with --theta0"),
+    (["table", "--theta0", "1.2", "--b0", "1"], "--v0 must satisfy given with --theta0, --b0"),
+    (["table", "--b0", "1", "--v0", "2"], "--theta0 must satisfy given with --b0, --v0"),
+    (["table", "--theta0", "2", "--b0", "1", "--v0", "1"], "theta0 must satisfy 0 < theta <= pi/2"),
+    (["table", "--theta0", "1", "--b0", "nan", "--v0", "1"], "--b0 must satisfy a finite real"),
+    (
+        ["table", "--solution", "log", "--theta0", "1", "--b0", "1", "--v0", "1"],
+        "--solution must satisfy not given with --theta0/--b0/--v0",
+    ),
+    (["table", "--method", "magic"], "argument --method: invalid choice: 'magic'"),
+    (["table", "--format", "xml"], "argument --format: invalid choice: 'xml'"),
+    (
+        ["table", "--theta", "0.5", "--output", "/nonexistent-dir/b.csv"],
+        "--output must satisfy a file in an existing, writable folder, got /nonexistent-dir/b.csv",
+    ),
+]
+
+
+@pytest.mark.parametrize(("args", "fragment"), CASES, ids=[" ".join(c[0][1:]) for c in CASES])
+def test_bad_input_one_line_exit_2(args, fragment, tmp_path):
+    proc = run(*args, cwd=tmp_path)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert lines[0].startswith("heundisk: error: ")
+    assert fragment in lines[0]
+    assert "Traceback" not in proc.stderr
+    assert proc.stdout == ""
+    assert list(tmp_path.iterdir()) == []  # no partial file, no temporary left behind
+
+
+def test_output_into_a_directory_is_refused(tmp_path):
+    proc = run(*GOOD, "--output", str(tmp_path))
+    assert proc.returncode == 2
+    assert "--output must satisfy a file in an existing, writable folder" in proc.stderr
