@@ -3,10 +3,16 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import mpmath
 
-__all__ = ["agreeing_digits"]
+from .errors import DisagreementError
+from .output import render
+from .parameters import Disk
+from .solve import METHODS, InitialState, Table, solve
+
+__all__ = ["MethodsReport", "agreeing_digits", "check_methods", "compare_methods"]
 
 
 def agreeing_digits(values: Sequence[mpmath.mpf], cap: int) -> int:
@@ -42,3 +48,103 @@ def agreeing_digits(values: Sequence[mpmath.mpf], cap: int) -> int:
             return 0
         digits = int(mpmath.floor(-mpmath.log10(spread / scale)))
     return max(0, min(cap, digits))
+
+
+@dataclass
+class MethodsReport:
+    """Agreement of the methods on a grid: per point and overall digits for b, db/dθ and v0."""
+
+    disk: Disk
+    solution: object
+    dps: int
+    methods: tuple[str, ...]
+    theta: list[mpmath.mpf]
+    digits: list[int]  # per point: the least agreement over b, db/dθ, v0
+    tables: dict[str, Table] = field(repr=False)
+
+    @property
+    def min_digits(self) -> int:
+        """The worst agreement over the grid."""
+        return min(self.digits)
+
+    @property
+    def ok(self) -> bool:
+        """True when every point agrees to the requested digits."""
+        return self.min_digits >= self.dps
+
+    def render(self, fmt: str = "markdown") -> str:
+        """The per-point table (theta, b of each method, digits) as csv, json or markdown."""
+        n = self.dps
+        columns = ["theta", *(f"b_{m}" for m in self.methods), "digits"]
+        rows = [
+            [
+                mpmath.nstr(t, n),
+                *(mpmath.nstr(self.tables[m].b[i], n) for m in self.methods),
+                str(self.digits[i]),
+            ]
+            for i, t in enumerate(self.theta)
+        ]
+        meta = {
+            "disk": repr(self.disk),
+            "solution": str(self.solution),
+            "dps": n,
+            "min_digits": self.min_digits,
+            "ok": self.ok,
+        }
+        return render(columns, rows, fmt, meta)
+
+
+def compare_methods(
+    disk: Disk,
+    thetas: Sequence[object],
+    *,
+    solution: str | InitialState = "regular",
+    dps: int = 16,
+    methods: Sequence[str] = METHODS,
+) -> MethodsReport:
+    """Evaluate a solution by every method and count the digits in which they agree.
+
+    Parameters
+    ----------
+    disk : Disk
+    thetas : sequence
+        Tilts in (0, π/2].
+    solution : {"regular", "log"} or InitialState
+    dps : int
+        Requested digits; agreement is capped there.
+    methods : sequence of str
+        At least two of :data:`heundisk.solve.METHODS`.
+
+    Returns
+    -------
+    MethodsReport
+
+    Examples
+    --------
+    >>> r = compare_methods(Disk.thin(), ["pi/6", "pi/2"], dps=20,
+    ...                     methods=("heun", "hypergeometric"))
+    >>> r.ok, r.min_digits
+    (True, 20)
+    """
+    tables = {m: solve(disk, thetas, solution=solution, method=m, dps=dps) for m in methods}
+    first = tables[methods[0]]
+    digits = [
+        min(
+            agreeing_digits([getattr(tables[m], col)[i] for m in methods], dps)
+            for col in ("b", "db_dtheta", "v0")
+        )
+        for i in range(len(first.theta))
+    ]
+    return MethodsReport(disk, solution, dps, tuple(methods), first.theta, digits, tables)
+
+
+def check_methods(disk: Disk, thetas: Sequence[object], **kwargs) -> MethodsReport:
+    """Like :func:`compare_methods`, but raise :class:`DisagreementError` when they disagree."""
+    report = compare_methods(disk, thetas, **kwargs)
+    if not report.ok:
+        worst = report.digits.index(report.min_digits)
+        raise DisagreementError(
+            f"methods {', '.join(report.methods)} agree to only {report.min_digits} digits at "
+            f"theta = {mpmath.nstr(report.theta[worst], 15)} (requested {report.dps})"
+        )
+    return report

@@ -1,0 +1,55 @@
+"""A local precision context for python-flint, whose ``ctx`` is global state."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import flint
+
+__all__ = ["arb_from_mpf", "arb_to_mpf", "flint_context"]
+
+
+@contextmanager
+def flint_context(dps: int, cap: int | None = None) -> Iterator[None]:
+    """Set flint's working precision to `dps` decimal digits (and series cap) inside a block.
+
+    The previous ``flint.ctx.prec`` and ``flint.ctx.cap`` are restored on exit, also on error.
+
+    Examples
+    --------
+    >>> with flint_context(50):
+    ...     print(flint.ctx.dps >= 50)
+    True
+    >>> flint.ctx.dps
+    15
+    """
+    prec, old_cap = flint.ctx.prec, flint.ctx.cap
+    try:
+        flint.ctx.prec = math.ceil(dps * math.log2(10)) + 4
+        if cap is not None:
+            flint.ctx.cap = cap
+        yield
+    finally:
+        flint.ctx.prec, flint.ctx.cap = prec, old_cap
+
+
+def arb_from_mpf(x) -> flint.arb:
+    """The exact arb of an mpmath mpf (or int/Fraction), no rounding."""
+    import mpmath
+
+    if isinstance(x, mpmath.mpf):
+        man, exp = x.man_exp
+        return flint.arb(flint.fmpz(int(man))) * flint.arb(2) ** int(exp) if man else flint.arb(0)
+    if hasattr(x, "numerator"):
+        return flint.arb(flint.fmpz(int(x.numerator))) / int(x.denominator)
+    return flint.arb(x)
+
+
+def arb_to_mpf(x: flint.arb):
+    """The midpoint of an arb as an mpf in the current mpmath context."""
+    import mpmath
+
+    man, exp = x.mid().man_exp()
+    return mpmath.ldexp(mpmath.mpf(int(man)), int(exp))

@@ -1,0 +1,128 @@
+"""Figures of the planar limit δ = 0 (e = 0) and of its thick neighbours.
+
+``planar_figure`` draws four panels:
+
+1. the regular solution b1(θ) of planar bodies: the thin disk, the hoop and a family of β (a
+   planar body has α = β/2 by the perpendicular-axis theorem, so γ = 2 + 2/(β+1), δ = 0);
+2. the logarithmic solution b2(θ) of the same bodies, scaled by sin²θ to stay finite at θ → 0;
+3. planar against thick: b1 of uniform cylinders with e = 0, 0.1, 0.3, 1/3;
+4. the agreement of the three methods (digits against θ) for the thin disk at a given dps.
+
+Matplotlib runs on the Agg backend (no display); files are written without timestamps or
+version strings, so a PNG is byte-identical between runs.
+"""
+
+from __future__ import annotations
+
+import os
+from fractions import Fraction
+
+from .parameters import Disk
+
+__all__ = ["PLANAR_BETAS", "planar_figure", "save_figure"]
+
+PLANAR_BETAS = (Fraction(1, 4), Fraction(1, 2), Fraction(3, 4), Fraction(1))
+THICKNESSES = (Fraction(0), Fraction(1, 10), Fraction(3, 10), Fraction(1, 3))
+
+
+def _planar(beta: Fraction) -> Disk:
+    return Disk(beta / 2, beta, 0, name=f"planar beta={beta}")
+
+
+def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 24):
+    """Build the planar-limit figure (a matplotlib Figure, not yet saved).
+
+    Parameters
+    ----------
+    points : int
+        Points per curve (float64 path of the Frobenius solver).
+    digits_dps : int
+        Precision of the three-method agreement panel.
+    digits_points : int
+        Tilts in the agreement panel.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> fig = planar_figure(points=50, digits_dps=12, digits_points=4)
+    >>> len(fig.axes)
+    4
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import numpy as np
+    from matplotlib.figure import Figure
+
+    from .frobenius import evaluate_float64
+    from .solve import METHODS, solve
+    from .verify import agreeing_digits
+
+    theta = np.linspace(0.02, np.pi / 2, points)
+    fig = Figure(figsize=(10, 7.5), dpi=100, layout="constrained")
+    ax1, ax2, ax3, ax4 = fig.subplots(2, 2).ravel()
+
+    bodies = [("thin disk", Disk.thin()), ("hoop", Disk.hoop())]
+    bodies += [
+        (f"planar β = {b}", _planar(b)) for b in PLANAR_BETAS if b not in (Fraction(1, 2), 1)
+    ]
+    for label, disk in bodies:
+        b1, _ = evaluate_float64(disk, theta, 1.0, 0.0)
+        b2, _ = evaluate_float64(disk, theta, 0.0, 1.0)
+        ax1.plot(theta, b1, label=f"{label} (γ = {disk.gamma})")
+        ax2.plot(theta, b2 * np.sin(theta) ** 2, label=label)
+    ax1.set(title="planar bodies (δ = 0): regular solution b₁", xlabel="θ", ylabel="b₁(θ)")
+    ax2.set(title="logarithmic solution, sin²θ · b₂(θ)", xlabel="θ", ylabel="sin²θ · b₂")
+
+    for e in THICKNESSES:
+        disk = Disk.cylinder(e)
+        b1, _ = evaluate_float64(disk, theta, 1.0, 0.0)
+        ax3.plot(theta, b1, label=f"e = {e} (δ = {float(disk.delta):.3f})")
+    ax3.set(title="uniform cylinders: planar against thick, b₁", xlabel="θ", ylabel="b₁(θ)")
+
+    grid = [f"{k}*pi/{2 * digits_points}" for k in range(1, digits_points + 1)]
+    disk = Disk.thin()
+    tables = {m: solve(disk, grid, method=m, dps=digits_dps) for m in METHODS}
+    ref = tables[METHODS[0]]
+    for m in METHODS[1:]:
+        digits = [
+            agreeing_digits([tables[m].b[i], ref.b[i]], digits_dps + 5) for i in range(len(grid))
+        ]
+        ax4.plot([float(t) for t in ref.theta], digits, "o-", label=f"{m} vs {METHODS[0]}")
+    ax4.axhline(digits_dps, color="grey", lw=0.8, ls="--", label=f"requested dps = {digits_dps}")
+    ax4.set(title="thin disk: agreeing digits of b₁", xlabel="θ", ylabel="digits", ylim=(0, None))
+
+    for ax in (ax1, ax2, ax3, ax4):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    return fig
+
+
+def save_figure(fig, path: str | os.PathLike[str]) -> None:
+    """Save `fig` to `path` (png, pdf or svg from the extension), reproducibly.
+
+    Raises
+    ------
+    ParameterError
+        On an unknown extension or an unwritable path.
+    """
+    import matplotlib
+
+    from .errors import ParameterError
+
+    ext = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
+    if ext not in ("png", "pdf", "svg"):
+        raise ParameterError("--out", os.fspath(path), "a file name ending in .png, .pdf or .svg")
+    metadata = {
+        "png": {"Software": None},
+        "pdf": {"CreationDate": None, "Producer": None},
+        "svg": {"Date": None},
+    }[ext]
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder) or not os.access(folder, os.W_OK):
+        raise ParameterError("--out", os.fspath(path), "a file in an existing, writable folder")
+    with matplotlib.rc_context({"svg.hashsalt": "heundisk"}):
+        fig.savefig(path, format=ext, metadata=metadata)
