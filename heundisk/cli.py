@@ -266,7 +266,33 @@ def _meta(disk, solution, method, dps, backends) -> dict:
     }
 
 
-COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks, _add_table]
+def _add_plot(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("plot", help="figures: the planar limit delta = 0")
+    kinds = p.add_subparsers(dest="kind", metavar="KIND", parser_class=_Parser, required=True)
+    q = kinds.add_parser(
+        "planar", help="b1, b2 of planar bodies, planar vs thick, method agreement"
+    )
+    q.add_argument("--out", default="planar.png", help="file: .png, .pdf or .svg (planar.png)")
+    q.add_argument("--points", type=int, default=400, help="points per curve (400)")
+    q.add_argument("--dps", type=int, default=30, help="precision of the agreement panel (30)")
+    q.set_defaults(handler=_cmd_plot_planar)
+
+
+def _cmd_plot_planar(args: argparse.Namespace) -> int:
+    from ._numbers import check_dps
+    from .errors import ParameterError
+    from .plots import check_figure_path, planar_figure, save_figure
+
+    dps = check_dps(args.dps, "--dps")
+    if not 2 <= args.points <= 100_000:
+        raise ParameterError("--points", args.points, "an integer in [2, 100000]")
+    check_figure_path(args.out)  # before the work, not after it
+    save_figure(planar_figure(points=args.points, digits_dps=dps), args.out)
+    print(f"heundisk: wrote {args.out}", file=sys.stderr)
+    return 0
+
+
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks, _add_table, _add_plot]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -19,7 +19,7 @@ from fractions import Fraction
 
 from .parameters import Disk
 
-__all__ = ["PLANAR_BETAS", "planar_figure", "save_figure"]
+__all__ = ["PLANAR_BETAS", "check_figure_path", "planar_figure", "save_figure"]
 
 PLANAR_BETAS = (Fraction(1, 4), Fraction(1, 2), Fraction(3, 4), Fraction(1))
 THICKNESSES = (Fraction(0), Fraction(1, 10), Fraction(3, 10), Fraction(1, 3))
@@ -101,28 +101,47 @@ def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 
     return fig
 
 
+def check_figure_path(path: str | os.PathLike[str]) -> str:
+    """Return the format of `path` (png, pdf, svg) or raise ParameterError naming ``--out``."""
+    from .errors import ParameterError
+
+    ext = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
+    if ext not in ("png", "pdf", "svg"):
+        raise ParameterError("--out", os.fspath(path), "a file name ending in .png, .pdf or .svg")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder) or not os.access(folder, os.W_OK) or os.path.isdir(path):
+        raise ParameterError("--out", os.fspath(path), "a file in an existing, writable folder")
+    return ext
+
+
 def save_figure(fig, path: str | os.PathLike[str]) -> None:
-    """Save `fig` to `path` (png, pdf or svg from the extension), reproducibly.
+    """Save `fig` to `path` (png, pdf or svg from the extension), reproducibly and atomically.
+
+    No timestamp and no version string enter the file, so the same figure gives the same bytes;
+    the file appears whole or not at all.
 
     Raises
     ------
     ParameterError
         On an unknown extension or an unwritable path.
     """
+    import tempfile
+
     import matplotlib
 
-    from .errors import ParameterError
-
-    ext = os.path.splitext(os.fspath(path))[1].lower().lstrip(".")
-    if ext not in ("png", "pdf", "svg"):
-        raise ParameterError("--out", os.fspath(path), "a file name ending in .png, .pdf or .svg")
+    ext = check_figure_path(path)
     metadata = {
         "png": {"Software": None},
         "pdf": {"CreationDate": None, "Producer": None},
         "svg": {"Date": None},
     }[ext]
     folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder) or not os.access(folder, os.W_OK):
-        raise ParameterError("--out", os.fspath(path), "a file in an existing, writable folder")
-    with matplotlib.rc_context({"svg.hashsalt": "heundisk"}):
-        fig.savefig(path, format=ext, metadata=metadata)
+    fd, tmp = tempfile.mkstemp(prefix=".heundisk-", suffix="." + ext, dir=folder)
+    os.close(fd)
+    try:
+        with matplotlib.rc_context({"svg.hashsalt": "heundisk"}):
+            fig.savefig(tmp, format=ext, metadata=metadata)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
