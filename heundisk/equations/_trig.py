@@ -64,29 +64,32 @@ def from_sc(expr: sp.Expr, angles: Iterable[sp.Symbol]) -> sp.Expr:
     return sp.sympify(expr).xreplace(rep)
 
 
-def _reduce_poly(p: sp.Expr, angles: list[sp.Symbol]) -> sp.Expr:
+def _reduce_poly(p: sp.Expr, angles: list[sp.Symbol], eliminate: str = "S") -> sp.Expr:
     p = sp.expand(p)
     if p == 0:
         return p
     for a in angles:
         S, C = _angle_symbols(a)
-        if p.has(S):
-            # remainder modulo S**2 + C**2 - 1 as a polynomial in S: S**2 -> 1 - C**2
-            q = sp.Poly(p, S)
+        X, Y = (S, C) if eliminate == "S" or a != angles[0] else (C, S)
+        if p.has(X):
+            # remainder modulo X**2 + Y**2 - 1 as a polynomial in X: X**2 -> 1 - Y**2
+            q = sp.Poly(p, X)
             p = sp.expand(
                 sum(
-                    c * S ** (k % 2) * (1 - C**2) ** (k // 2)
+                    c * X ** (k % 2) * (1 - Y**2) ** (k // 2)
                     for (k,), c in zip(q.monoms(), q.coeffs(), strict=True)
                 )
             )
     return p
 
 
-def normal(expr: sp.Expr, angles: Iterable[sp.Symbol]) -> sp.Expr:
+def normal(expr: sp.Expr, angles: Iterable[sp.Symbol], eliminate: str = "S") -> sp.Expr:
     """A canonical form: numerator and denominator reduced modulo ``S_q**2 + C_q**2 - 1``.
 
     The result is in ``S_q, C_q`` symbols (see :func:`to_sc`). Two expressions are equal as
-    functions iff the normal form of their difference is zero.
+    functions iff the normal form of their difference is zero. With ``eliminate="C"`` the first
+    angle's even powers of the cosine are traded for sines instead (a form that keeps the factor
+    :math:`\sin^2\theta` of a determinant visible, for numerics near θ = 0).
 
     Examples
     --------
@@ -97,10 +100,10 @@ def normal(expr: sp.Expr, angles: Iterable[sp.Symbol]) -> sp.Expr:
     angles = list(angles)
     e = sp.together(to_sc(expr, angles))
     n, d = sp.fraction(e)
-    n = _reduce_poly(n, angles)
+    n = _reduce_poly(n, angles, eliminate)
     if n == 0:
         return sp.S.Zero
-    d = _reduce_poly(d, angles)
+    d = _reduce_poly(d, angles, eliminate)
     return sp.cancel(n / d)
 
 
