@@ -84,7 +84,7 @@ def _reduce_poly(p: sp.Expr, angles: list[sp.Symbol], eliminate: str = "S") -> s
 
 
 def normal(expr: sp.Expr, angles: Iterable[sp.Symbol], eliminate: str = "S") -> sp.Expr:
-    """A canonical form: numerator and denominator reduced modulo ``S_q**2 + C_q**2 - 1``.
+    r"""A canonical form: numerator and denominator reduced modulo ``S_q**2 + C_q**2 - 1``.
 
     The result is in ``S_q, C_q`` symbols (see :func:`to_sc`). Two expressions are equal as
     functions iff the normal form of their difference is zero. With ``eliminate="C"`` the first

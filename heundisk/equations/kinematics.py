@@ -74,7 +74,7 @@ def to_symbols(expr: sp.Expr) -> sp.Expr:
     -thetad**2*sin(theta) + thetadd*cos(theta)
     """
     rep = {}
-    for f, q, qd, qdd in zip(TF, COORDS, SPEEDS, ACCELS, strict=True):
+    for f, qd, qdd in zip(TF, SPEEDS, ACCELS, strict=True):
         rep[f.diff(t, 2)] = qdd
         rep[f.diff(t)] = qd
     expr = sp.sympify(expr).subs(rep)
@@ -173,17 +173,23 @@ def body_angular_velocity() -> sp.Matrix:
 
 
 def z_vector() -> sp.Matrix:
-    r"""The symmetry axis :math:`z = A\mathbf e_3 = (\sin\theta\sin\varphi, -\sin\theta\cos\varphi, \cos\theta)`."""
+    r"""The symmetry axis :math:`z = A\mathbf e_3`.
+
+    Examples
+    --------
+    >>> z_vector().T
+    Matrix([[sin(phi)*sin(theta), -sin(theta)*cos(phi), cos(theta)]])
+    """
     return A_matrix()[:, 2]
 
 
 def u_vector() -> sp.Matrix:
-    r"""The horizontal unit tangent to the rim at the contact, :math:`u = (-\cos\varphi, -\sin\varphi, 0)`."""
+    r"""The horizontal unit tangent at the contact, :math:`u = (-\cos\varphi, -\sin\varphi, 0)`."""
     return sp.Matrix([-sp.cos(phi), -sp.sin(phi), 0])
 
 
 def y_vector() -> sp.Matrix:
-    r"""The unit vector from the contact point to the centre of the contact face, :math:`y = u \times z`.
+    r"""The unit vector from the contact to the centre of the contact face, :math:`y = u\times z`.
 
     Examples
     --------

@@ -92,7 +92,7 @@ def lagrangian() -> sp.Expr:
 
 @cache
 def contact_velocity() -> sp.Matrix:
-    r"""Velocity of the material point of the disk at the contact: :math:`\dot{\tilde w} + \omega\times(x - \tilde w)`.
+    r"""Velocity of the contact material point, :math:`\dot{\tilde w} + \omega\times(x-\tilde w)`.
 
     Examples
     --------
@@ -123,7 +123,7 @@ def constraint_velocities() -> dict[sp.Symbol, sp.Expr]:
 
 
 def rolling_residual() -> sp.Matrix:
-    r"""Derived constraint minus the paper's :math:`\dot x = \dot\psi r u`, on the derived constraint.
+    r"""The derived contact velocity minus the paper's :math:`\dot x = \dot\psi r u` (Eq. 2).
 
     Zero means the paper's constraint (2) is exactly the no-slip condition.
     """

@@ -48,7 +48,7 @@ def _n(expr: sp.Expr) -> sp.Expr:
 
 @cache
 def euler_lagrange() -> dict[sp.Symbol, sp.Expr]:
-    r""":math:`E_q = \frac{d}{dt}\partial L/\partial\dot q - \partial L/\partial q` for q in (θ, φ, ψ, x1, x2).
+    r"""The Lagrange expressions :math:`E_q = \frac{d}{dt}L_{\dot q} - L_q` for q = θ, φ, ψ, x1, x2.
 
     Unconstrained: :math:`\dot x, \ddot x` are free symbols.
 
@@ -58,14 +58,11 @@ def euler_lagrange() -> dict[sp.Symbol, sp.Expr]:
     False
     """
     L = lagrangian()
-    Lf = k.to_functions(L)
     out = {}
-    for q, qd, f in zip(k.COORDS, k.SPEEDS, k.TF, strict=True):
+    for q, qd in zip(k.COORDS, k.SPEEDS, strict=True):
         p = k.to_functions(sp.diff(L, qd))
         expr = k.to_symbols(p.diff(k.t)) - sp.diff(L, q)
         out[q] = _n(sp.expand(expr))
-        del f, Lf
-        Lf = k.to_functions(L)
     return out
 
 

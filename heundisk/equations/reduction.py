@@ -32,7 +32,7 @@ from functools import cache
 import sympy as sp
 
 from . import kinematics as k
-from ._trig import from_sc, is_zero, normal
+from ._trig import from_sc, normal
 from .lagrangian import energy
 from .motion import constrained_equations
 
@@ -129,6 +129,7 @@ def second_order_coefficients() -> tuple[sp.Expr, sp.Expr]:
 
     Examples
     --------
+    >>> from heundisk.equations._trig import is_zero
     >>> P, Q = second_order_coefficients()
     >>> is_zero(Q + gamma_expr + delta_expr * sp.cot(k.theta), [k.theta])
     True

@@ -1,0 +1,237 @@
+r"""Code generation: numpy and mpmath right-hand sides from the one symbolic derivation.
+
+:func:`generate_source` prints the expressions of :mod:`.motion`, :mod:`.reduction` and
+:mod:`.lagrangian` (dimensionless: lengths in r, time in :math:`\sqrt{r/g}`, M = 1) as plain
+Python functions, after common-subexpression elimination. ``scripts/generate_numeric.py`` writes
+them to ``heundisk/equations/_numeric.py``, which imports only numpy and mpmath; a test checks
+that the written file is current.
+
+The mpmath functions call ``mpmath.sin`` etc., so they run at the precision of the caller's
+context (``with mpmath.workdps(n): ...``); rational constants are built at call time.
+
+Examples
+--------
+>>> src = generate_source()
+>>> "def theta_rhs_np(theta, b, v0, alpha, beta, e):" in src
+True
+>>> "import sympy" in src
+False
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import MpmathPrinter
+
+from . import kinematics as k
+from . import reduction as R
+from ._trig import from_sc, normal
+from .lagrangian import constraint_velocities, contact_velocity, energy
+from .motion import accelerations, contact_accelerations
+
+__all__ = ["NUMERIC_PATH", "generate_source", "write_numeric"]
+
+NUMERIC_PATH = Path(__file__).with_name("_numeric.py")
+
+_HEADER = '''"""Numeric right-hand sides of the Euler's disk -- GENERATED, do not edit.
+
+Written by ``scripts/generate_numeric.py`` from the sympy derivation in
+:mod:`heundisk.equations` (see :mod:`heundisk.equations.codegen`). Dimensionless units: lengths
+in units of the rim radius r, time in units of sqrt(r/g), mass M = 1; alpha = I1/(M r^2),
+beta = I3/(M r^2), e = thickness/r.
+
+State in time: y = (theta, phi, psi, thetad, phid, psid, x1, x2). In theta: b = dphi/dt,
+v0 = dpsi/dt as functions of theta. The ``_np`` functions vectorize over numpy arrays; the
+``_mp`` functions use mpmath functions at the precision of the caller's context.
+
+Examples
+--------
+v0_from_db inverts db_from_v0, at the caller's precision:
+
+>>> import mpmath
+>>> with mpmath.workdps(40):
+...     a, b_, e = mpmath.mpf(7) / 27, mpmath.mpf(1) / 2, mpmath.mpf(1) / 3
+...     db = db_from_v0_mp(mpmath.mpf("0.7"), mpmath.mpf(1), mpmath.mpf(3), a, b_, e)
+...     v0 = v0_from_db_mp(mpmath.mpf("0.7"), mpmath.mpf(1), db, a, b_, e)
+...     abs(v0 - 3) < mpmath.mpf(10) ** -38
+True
+"""
+
+# ruff: noqa: E501
+
+import mpmath
+import numpy
+
+__all__ = [
+{names}
+]
+'''
+
+
+class _NP(NumPyPrinter):
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"({expr.p}/{expr.q})"
+
+
+class _MP(MpmathPrinter):
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"(mpmath.mpf({expr.p})/{expr.q})"
+
+
+_PRINTERS = {"np": _NP({"fully_qualified_modules": True}), "mp": _MP()}
+
+_TRIG = {
+    sp.sin(k.theta): sp.Symbol("st"),
+    sp.cos(k.theta): sp.Symbol("ct"),
+    sp.sin(k.phi): sp.Symbol("sf"),
+    sp.cos(k.phi): sp.Symbol("cf"),
+}
+
+
+def _nice(expr: sp.Expr) -> sp.Expr:
+    # even powers of cos(theta) traded for sin(theta), so that the sin(theta)**2 of the
+    # determinant is a visible factor (no cancellation in cos(theta)**2 - 1 near theta = 0)
+    n, d = sp.fraction(normal(expr, k.ANGLES, eliminate="C"))
+    return from_sc(sp.factor(n) / sp.factor(d), k.ANGLES)
+
+
+def _function(
+    name: str, args: str, unpack: list[str], outputs: list[sp.Expr], doc: str, kind: str
+) -> str:
+    printer = _PRINTERS[kind]
+    mod = "numpy" if kind == "np" else "mpmath"
+    outs = [_nice(sp.sympify(o).subs(k.DIMENSIONLESS)).xreplace(_TRIG) for o in outputs]
+    used = set().union(*(o.free_symbols for o in outs))
+    repl, reduced = sp.cse(outs, symbols=sp.numbered_symbols("_c"), optimizations="basic")
+    lines = [f"def {name}_{kind}({args}):", f'    """{doc}"""']
+    lines += [f"    {u}" for u in unpack]
+    for sym, (q, fn) in {
+        "st": ("theta", "sin"),
+        "ct": ("theta", "cos"),
+        "sf": ("phi", "sin"),
+        "cf": ("phi", "cos"),
+    }.items():
+        if sp.Symbol(sym) in used:
+            lines.append(f"    {sym} = {mod}.{fn}({q})")
+    for sym, ex in repl:
+        lines.append(f"    {sym} = {printer.doprint(ex)}")
+
+    def show(r_: sp.Expr) -> str:
+        if r_.is_number:  # keep the shape of array inputs
+            zero = "numpy.zeros(numpy.shape(theta))" if kind == "np" else "mpmath.mpf(0)"
+            return zero if r_ == 0 else f"{zero} + {printer.doprint(r_)}"
+        return printer.doprint(r_)
+
+    res = ", ".join(show(r_) for r_ in reduced)
+    if len(reduced) == 1:
+        lines.append(f"    return {res}")
+    else:
+        lines.append(f"    return ({res})")
+    return "\n".join(lines) + "\n"
+
+
+def _specs() -> list[tuple[str, str, list[str], list[sp.Expr], str]]:
+    b, v0, *_ = R.b_symbols()
+    y8 = "theta, phi, psi, thetad, phid, psid, x1, x2 = (y[i] for i in range(8))"
+    speeds = {k.phid: b, k.psid: v0}
+    dbdt, dv0dt = R.first_order_system()
+    acc = accelerations(dimensionless=True)
+    cv = constraint_velocities()
+    xacc = contact_accelerations(dimensionless=True)
+    vres = contact_velocity()
+    return [
+        (
+            "theta_rhs",
+            "theta, b, v0, alpha, beta, e",
+            [],
+            [dbdt, dv0dt],
+            "(db/dtheta, dv0/dtheta): the explicit solution of (17)-(18).",
+        ),
+        (
+            "v0_from_db",
+            "theta, b, db, alpha, beta, e",
+            [],
+            [R.v0_from_db()],
+            "v0 = dpsi/dt from (theta, b, db/dtheta), the first row of the (b, v0) system.",
+        ),
+        (
+            "db_from_v0",
+            "theta, b, v0, alpha, beta, e",
+            [],
+            [R.db_from_v0()],
+            "db/dtheta from (theta, b, v0); the inverse of v0_from_db.",
+        ),
+        (
+            "time_rhs",
+            "t, y, alpha, beta, e",
+            [y8],
+            [
+                k.thetad,
+                k.phid,
+                k.psid,
+                acc[k.thetadd],
+                acc[k.phidd],
+                acc[k.psidd],
+                cv[k.x1d],
+                cv[k.x2d],
+            ],
+            "dy/dt for y = (theta, phi, psi, thetad, phid, psid, x1, x2): Eqs. (5)-(10) and the "
+            "rolling constraint (2).",
+        ),
+        (
+            "contact_acceleration",
+            "y, alpha, beta, e",
+            [y8],
+            [xacc[k.x1dd], xacc[k.x2dd]],
+            "(d2x1/dt2, d2x2/dt2): the paper's (11)-(12), from the state y.",
+        ),
+        (
+            "energy",
+            "y, alpha, beta, e",
+            [y8],
+            [energy().subs(k.DIMENSIONLESS)],
+            "Total energy T + V in units of M g r (= M r^2 (g/r)), on the rolling constraint.",
+        ),
+        (
+            "theta_dot_sq",
+            "theta, b, v0, E, alpha, beta, e",
+            [],
+            [R.theta_dot_squared().subs(speeds)],
+            "dtheta/dt squared from the energy integral at energy E (units of M g r).",
+        ),
+        (
+            "contact_velocity_residual",
+            "y, alpha, beta, e",
+            [y8, "x1d, x2d = y[8], y[9]"],
+            list(vres),
+            "Velocity (3 components) of the material point of the rim at the contact, for "
+            "y = (theta, phi, psi, thetad, phid, psid, x1, x2, x1d, x2d); zero when rolling.",
+        ),
+    ]
+
+
+def generate_source() -> str:
+    """The text of ``_numeric.py`` (numpy and mpmath versions of every function).
+
+    Returns
+    -------
+    str
+        Python source importing only numpy and mpmath.
+    """
+    specs = _specs()
+    names = [f'    "{n}_{kind}",' for n, *_ in specs for kind in ("mp", "np")]
+    parts = [_HEADER.format(names="\n".join(sorted(names)))]
+    for name, args, unpack, outs, doc in specs:
+        for kind in ("np", "mp"):
+            parts.append("\n\n" + _function(name, args, unpack, outs, doc, kind))
+    return "".join(parts)
+
+
+def write_numeric(path: Path | None = None) -> Path:
+    """Write :func:`generate_source` to `path` (default: the package's ``_numeric.py``)."""
+    path = NUMERIC_PATH if path is None else Path(path)
+    path.write_text(generate_source())
+    return path
