@@ -133,10 +133,9 @@ def _evaluate(
         if isinstance(solution, InitialState):
             theta0 = parse_theta(solution.theta0, work, "theta0")
             b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
-            db0 = db_of(theta0, b0, v00)
         else:
-            theta0, b0, db0 = integrate.seed(disk, solution, dps=work)
-        return integrate.evaluate(disk, thetas, theta0, b0, db0, dps=work)
+            theta0, b0, v00 = integrate.seed(disk, solution, dps=work)
+        return integrate.evaluate(disk, thetas, theta0, b0, v00, dps=work)
 
     evaluate = _basis_method(method)
     if isinstance(solution, InitialState):

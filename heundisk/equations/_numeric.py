@@ -7,7 +7,9 @@ beta = I3/(M r^2), e = thickness/r.
 
 State in time: y = (theta, phi, psi, thetad, phid, psid, x1, x2). In theta: b = dphi/dt,
 v0 = dpsi/dt as functions of theta. The ``_np`` functions vectorize over numpy arrays; the
-``_mp`` functions use mpmath functions at the precision of the caller's context.
+``_mp`` functions use mpmath functions at the precision of the caller's context; the ``_arb``
+functions (the system in theta only) take python-flint ``arb`` balls or ``arb_series`` power
+series at flint's current precision.
 
 Examples
 --------
@@ -24,6 +26,7 @@ True
 
 # ruff: noqa: E501
 
+import flint
 import mpmath
 import numpy
 
@@ -32,16 +35,19 @@ __all__ = [
     "contact_acceleration_np",
     "contact_velocity_residual_mp",
     "contact_velocity_residual_np",
+    "db_from_v0_arb",
     "db_from_v0_mp",
     "db_from_v0_np",
     "energy_mp",
     "energy_np",
     "theta_dot_sq_mp",
     "theta_dot_sq_np",
+    "theta_rhs_arb",
     "theta_rhs_mp",
     "theta_rhs_np",
     "time_rhs_mp",
     "time_rhs_np",
+    "v0_from_db_arb",
     "v0_from_db_mp",
     "v0_from_db_np",
 ]
@@ -95,6 +101,30 @@ def theta_rhs_mp(theta, b, v0, alpha, beta, e):
     return (-2*_c9*(-_c0*_c6 - _c1 + _c2*_c3 + _c3*_c7 + _c3*_c8 - _c4*_c6 - _c4*beta + _c5*b*beta), _c9*(_c1*_c5 + _c10*beta + _c10 + _c12*_c16 + _c12*_c5*ct - _c12 - _c13*_c6 - _c13*beta + _c14*_c16 - _c14 - _c15*_c16 + 2*_c15 - _c16*_c7*b))
 
 
+def theta_rhs_arb(theta, b, v0, alpha, beta, e):
+    """(db/dtheta, dv0/dtheta): the explicit solution of (17)-(18)."""
+    st = theta.sin()
+    ct = theta.cos()
+    _c0 = 2*v0
+    _c1 = _c0*beta
+    _c2 = 4*alpha
+    _c3 = b*ct
+    _c4 = 2*_c3
+    _c5 = e*st
+    _c6 = beta**2
+    _c7 = _c2*beta
+    _c8 = beta*e**2
+    _c9 = 1/(st*(_c2 + _c7 + _c8))
+    _c10 = 8*alpha*b
+    _c11 = 4*b
+    _c12 = _c11*beta
+    _c13 = 4*ct*v0
+    _c14 = _c11*_c6
+    _c15 = _c8*b
+    _c16 = st**2
+    return (-2*_c9*(-_c0*_c6 - _c1 + _c2*_c3 + _c3*_c7 + _c3*_c8 - _c4*_c6 - _c4*beta + _c5*b*beta), _c9*(_c1*_c5 + _c10*beta + _c10 + _c12*_c16 + _c12*_c5*ct - _c12 - _c13*_c6 - _c13*beta + _c14*_c16 - _c14 - _c15*_c16 + 2*_c15 - _c16*_c7*b))
+
+
 def v0_from_db_np(theta, b, db, alpha, beta, e):
     """v0 = dpsi/dt from (theta, b, db/dtheta), the first row of the (b, v0) system."""
     st = numpy.sin(theta)
@@ -121,6 +151,19 @@ def v0_from_db_mp(theta, b, db, alpha, beta, e):
     return ((mpmath.mpf(1)/4))*(-_c0*_c4 + 2*_c0*_c5 - 4*_c0*beta**2 + _c1*beta + _c1 + _c2*_c5 + _c3*_c4 + 4*_c3 + 2*b*beta*e*st)/(beta*(beta + 1))
 
 
+def v0_from_db_arb(theta, b, db, alpha, beta, e):
+    """v0 = dpsi/dt from (theta, b, db/dtheta), the first row of the (b, v0) system."""
+    st = theta.sin()
+    ct = theta.cos()
+    _c0 = b*ct
+    _c1 = 8*_c0*alpha
+    _c2 = db*st
+    _c3 = _c2*alpha
+    _c4 = 4*beta
+    _c5 = beta*e**2
+    return ((flint.arb(1)/4))*(-_c0*_c4 + 2*_c0*_c5 - 4*_c0*beta**2 + _c1*beta + _c1 + _c2*_c5 + _c3*_c4 + 4*_c3 + 2*b*beta*e*st)/(beta*(beta + 1))
+
+
 def db_from_v0_np(theta, b, v0, alpha, beta, e):
     """db/dtheta from (theta, b, v0); the inverse of v0_from_db."""
     st = numpy.sin(theta)
@@ -139,6 +182,20 @@ def db_from_v0_mp(theta, b, v0, alpha, beta, e):
     """db/dtheta from (theta, b, v0); the inverse of v0_from_db."""
     st = mpmath.sin(theta)
     ct = mpmath.cos(theta)
+    _c0 = 4*alpha
+    _c1 = _c0*beta
+    _c2 = beta*e**2
+    _c3 = 2*v0
+    _c4 = b*ct
+    _c5 = 2*_c4
+    _c6 = beta**2
+    return -2*(_c0*_c4 + _c1*_c4 + _c2*_c4 - _c3*_c6 - _c3*beta - _c5*_c6 - _c5*beta + b*beta*e*st)/(st*(_c0 + _c1 + _c2))
+
+
+def db_from_v0_arb(theta, b, v0, alpha, beta, e):
+    """db/dtheta from (theta, b, v0); the inverse of v0_from_db."""
+    st = theta.sin()
+    ct = theta.cos()
     _c0 = 4*alpha
     _c1 = _c0*beta
     _c2 = beta*e**2

@@ -45,7 +45,9 @@ beta = I3/(M r^2), e = thickness/r.
 
 State in time: y = (theta, phi, psi, thetad, phid, psid, x1, x2). In theta: b = dphi/dt,
 v0 = dpsi/dt as functions of theta. The ``_np`` functions vectorize over numpy arrays; the
-``_mp`` functions use mpmath functions at the precision of the caller's context.
+``_mp`` functions use mpmath functions at the precision of the caller's context; the ``_arb``
+functions (the system in theta only) take python-flint ``arb`` balls or ``arb_series`` power
+series at flint's current precision.
 
 Examples
 --------
@@ -62,6 +64,7 @@ True
 
 # ruff: noqa: E501
 
+import flint
 import mpmath
 import numpy
 
@@ -81,7 +84,15 @@ class _MP(MpmathPrinter):
         return f"(mpmath.mpf({expr.p})/{expr.q})"
 
 
-_PRINTERS = {"np": _NP({"fully_qualified_modules": True}), "mp": _MP()}
+class _ARB(MpmathPrinter):
+    # exact rationals as balls; everything else is plain arithmetic, so the same code runs on
+    # flint.arb numbers and on flint.arb_series power series (the Taylor integrator's input)
+    def _print_Rational(self, expr: sp.Rational) -> str:
+        return f"(flint.arb({expr.p})/{expr.q})"
+
+
+_PRINTERS = {"np": _NP({"fully_qualified_modules": True}), "mp": _MP(), "arb": _ARB()}
+_KINDS = ("np", "mp", "arb")
 
 _TRIG = {
     sp.sin(k.theta): sp.Symbol("st"),
@@ -102,7 +113,7 @@ def _function(
     name: str, args: str, unpack: list[str], outputs: list[sp.Expr], doc: str, kind: str
 ) -> str:
     printer = _PRINTERS[kind]
-    mod = "numpy" if kind == "np" else "mpmath"
+    mod = {"np": "numpy", "mp": "mpmath", "arb": None}[kind]
     outs = [_nice(sp.sympify(o).subs(k.DIMENSIONLESS)).xreplace(_TRIG) for o in outputs]
     used = set().union(*(o.free_symbols for o in outs))
     repl, reduced = sp.cse(outs, symbols=sp.numbered_symbols("_c"), optimizations="basic")
@@ -115,13 +126,18 @@ def _function(
         "cf": ("phi", "cos"),
     }.items():
         if sp.Symbol(sym) in used:
-            lines.append(f"    {sym} = {mod}.{fn}({q})")
+            call = f"{q}.{fn}()" if mod is None else f"{mod}.{fn}({q})"
+            lines.append(f"    {sym} = {call}")
     for sym, ex in repl:
         lines.append(f"    {sym} = {printer.doprint(ex)}")
 
     def show(r_: sp.Expr) -> str:
         if r_.is_number:  # keep the shape of array inputs
-            zero = "numpy.zeros(numpy.shape(theta))" if kind == "np" else "mpmath.mpf(0)"
+            zero = {
+                "np": "numpy.zeros(numpy.shape(theta))",
+                "mp": "mpmath.mpf(0)",
+                "arb": "0 * theta",
+            }[kind]
             return zero if r_ == 0 else f"{zero} + {printer.doprint(r_)}"
         return printer.doprint(r_)
 
@@ -213,6 +229,11 @@ def _specs() -> list[tuple[str, str, list[str], list[sp.Expr], str]]:
     ]
 
 
+def _wanted(name: str, kind: str) -> bool:
+    # the ball/series flavour only where a ball integrator needs it: the system in theta
+    return kind != "arb" or name in ("theta_rhs", "v0_from_db", "db_from_v0")
+
+
 def generate_source() -> str:
     """The text of ``_numeric.py`` (numpy and mpmath versions of every function).
 
@@ -222,11 +243,12 @@ def generate_source() -> str:
         Python source importing only numpy and mpmath.
     """
     specs = _specs()
-    names = [f'    "{n}_{kind}",' for n, *_ in specs for kind in ("mp", "np")]
+    names = [f'    "{n}_{kind}",' for n, *_ in specs for kind in _KINDS if _wanted(n, kind)]
     parts = [_HEADER.format(names="\n".join(sorted(names)))]
     for name, args, unpack, outs, doc in specs:
-        for kind in ("np", "mp"):
-            parts.append("\n\n" + _function(name, args, unpack, outs, doc, kind))
+        for kind in _KINDS:
+            if _wanted(name, kind):
+                parts.append("\n\n" + _function(name, args, unpack, outs, doc, kind))
     return "".join(parts)
 
 

@@ -1,0 +1,265 @@
+r"""Direct integration of the (b, v0) system (17)–(18) in θ, and of (5)–(12) in time.
+
+The paper's (17)–(18) are solved explicitly for db/dθ and dv0/dθ.
+
+The system in θ is linear, :math:`(b, v_0)' = M(\theta)\,(b, v_0)`; its right-hand side is
+generated from the symbolic derivation (:mod:`heundisk.equations.codegen`), never typed by hand.
+Its only singular points are the zeros of sin θ (the determinant of (17)–(18) is
+:math:`\tfrac14 D \sin^2\theta`), so around a centre c in (0, π/2] the Taylor expansions converge
+in a disc of radius c.
+
+Two integrators, both independent of the series of (24):
+
+* arbitrary precision — :func:`evaluate`, a Taylor method in ball arithmetic
+  (:mod:`heundisk.taylor`): steps of half the radius of convergence, the targets read off the
+  series of the step that covers them, truncation bounded and added to the balls;
+* float64 — :func:`evaluate_float64`, scipy's ``solve_ivp`` (DOP853 at rtol 1e-13, values at
+  the targets through ``t_eval``, i.e. at actual steps, not from the far less accurate dense
+  output), forward and backward from θ0.
+
+Integrating towards θ = 0 the logarithmic mode grows like θ⁻² relative to the regular one, so a
+relative error at θ0 is amplified by up to (θ0/θ)²; :func:`evaluate` adds that many guard digits.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import mpmath
+import numpy as np
+
+from ._flint import arb_from_mpf, arb_to_mpf, flint_context
+from ._numbers import check_dps, parse_theta
+from .errors import ParameterError, PrecisionLossError
+from .parameters import Disk
+
+__all__ = ["SEED_THETA", "evaluate", "evaluate_float64", "seed"]
+
+SEED_THETA = "pi/4"
+"""Where the ODE path of b1 and b2 takes its initial values (from the hypergeometric form)."""
+
+
+def _params_arb(disk: Disk):
+    import flint
+
+    return tuple(flint.arb(q.numerator) / q.denominator for q in (disk.alpha, disk.beta, disk.e))
+
+
+def _matrix(disk: Disk):
+    from .equations._numeric import theta_rhs_arb
+
+    a, b, e = _params_arb(disk)
+
+    def matrix(x):
+        # the system is linear: its columns are the right-hand side at (b, v0) = (1, 0), (0, 1)
+        c0 = theta_rhs_arb(x, 1, 0, a, b, e)
+        c1 = theta_rhs_arb(x, 0, 1, a, b, e)
+        return [[c0[0], c1[0]], [c0[1], c1[1]]]
+
+    return matrix
+
+
+def _radius(c) -> float:
+    x = float(c.mid())
+    return min(x, math.pi - x)
+
+
+def evaluate(
+    disk: Disk,
+    thetas: Sequence[object],
+    theta0: object,
+    b0: object,
+    v00: object,
+    *,
+    dps: int = 30,
+) -> tuple[list[mpmath.mpf], list[mpmath.mpf]]:
+    r"""b and db/dθ at every tilt, from b(θ0) = b0, v0(θ0) = v00, at `dps` digits.
+
+    Parameters
+    ----------
+    disk : Disk
+    thetas : sequence of str, number or mpf
+        Tilts in (0, π/2], on either side of `theta0`.
+    theta0 : str, number or mpf
+        Where the state is given.
+    b0, v00 : number, str or mpf
+        Precession rate b = dφ/dt and spin v0 = dψ/dt at `theta0`.
+    dps : int
+        Digits wanted; every returned digit is certified by the balls (else raises).
+
+    Returns
+    -------
+    (list of mpf, list of mpf)
+        b and db/dθ (the latter from the right-hand side at the computed (b, v0)).
+
+    Raises
+    ------
+    PrecisionLossError
+        If the balls stay wider than 10^-dps relative after raising the precision twice.
+
+    Examples
+    --------
+    Integrate forward from 0.4 to 1.2, then back from the state reached: b0 = 1 comes back.
+
+    >>> from heundisk.equations._numeric import v0_from_db_mp
+    >>> disk = Disk.euler_toy()
+    >>> (b1,), (db1,) = evaluate(disk, ["1.2"], "0.4", 1, "0.5", dps=30)
+    >>> with mpmath.workdps(30):
+    ...     v1 = v0_from_db_mp(mpmath.mpf("1.2"), b1, db1, *(mpmath.mpf(q.numerator) / q.denominator
+    ...                        for q in (disk.alpha, disk.beta, disk.e)))
+    >>> (b0,), _ = evaluate(disk, ["0.4"], "1.2", b1, v1, dps=30)
+    >>> abs(b0 - 1) < mpmath.mpf(10) ** -28
+    True
+    """
+    from .equations._numeric import theta_rhs_arb
+    from .taylor import taylor_solve
+
+    check_dps(dps)
+    lowest = min(float(parse_theta(t, 20)) for t in thetas) if thetas else 1.0
+    start = float(parse_theta(theta0, 20, "theta0"))
+    growth = max(0.0, 2 * math.log10(start / lowest)) if lowest < start else 0.0
+    extra = math.ceil(growth) + 8
+    for _ in range(3):
+        work = dps + extra
+        with flint_context(work), mpmath.workdps(work):
+            x0 = arb_from_mpf(parse_theta(theta0, work, "theta0"))
+            targets = [arb_from_mpf(parse_theta(t, work)) for t in thetas]
+            y0 = [arb_from_mpf(_exact(b0, "b0")), arb_from_mpf(_exact(v00, "v00"))]
+            ys = taylor_solve(_matrix(disk), x0, y0, targets, _radius, digits=work)
+            a, bt, e = _params_arb(disk)
+            bs, dbs, ok = [], [], True
+            for x, (b, v) in zip(targets, ys, strict=True):
+                db = theta_rhs_arb(x, b, v, a, bt, e)[0]
+                ok = ok and all(_good(z, dps) for z in (b, db))
+                bs.append(b)
+                dbs.append(db)
+        if ok:
+            with mpmath.workdps(dps):
+                return [+arb_to_mpf(z) for z in bs], [+arb_to_mpf(z) for z in dbs]
+        extra = extra * 2 + 10
+    raise PrecisionLossError(
+        f"the Taylor integration could not certify {dps} digits (tried {work} working digits)"
+    )
+
+
+def _good(z, dps: int) -> bool:
+    import flint
+
+    if z.rad() == 0:
+        return True
+    if z.contains(0):
+        return False
+    return z.rel_accuracy_bits() >= math.ceil(dps * math.log2(10)) + 1 and flint.arb(z).is_finite()
+
+
+def _exact(x: object, name: str) -> mpmath.mpf:
+    if isinstance(x, mpmath.mpf):
+        return x
+    from ._numbers import to_fraction
+
+    q = to_fraction(x, name)
+    return mpmath.mpf(q.numerator) / q.denominator
+
+
+def evaluate_float64(
+    disk: Disk,
+    thetas: np.ndarray,
+    theta0: float,
+    b0: float,
+    v00: float,
+    *,
+    rtol: float = 1e-13,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """b, db/dθ and v0 at every tilt by scipy's DOP853, forward and backward from θ0.
+
+    Parameters
+    ----------
+    disk : Disk
+    thetas : array of float
+        Tilts in (0, π/2].
+    theta0, b0, v00 : float
+        The state: tilt, precession rate, spin.
+    rtol : float
+        Relative tolerance of the steps (the absolute one is ``rtol * 1e-6 * |state|``).
+
+    Returns
+    -------
+    (ndarray, ndarray, ndarray)
+
+    Examples
+    --------
+    >>> th = np.array([0.3, 0.9, 1.5])
+    >>> b, db, v0 = evaluate_float64(Disk.thin(), th, 0.9, 1.0, 0.5)
+    >>> float(b[1]), float(v0[1])
+    (1.0, 0.5)
+    """
+    from scipy.integrate import solve_ivp
+
+    from .equations._numeric import theta_rhs_np
+
+    th = np.asarray(thetas, dtype=float)
+    if th.ndim != 1 or not np.all(np.isfinite(th)) or np.any(th <= 0) or np.any(th > np.pi / 2):
+        raise ParameterError("thetas", "array", "finite tilts in 0 < theta <= pi/2")
+    if not 0 < theta0 <= np.pi / 2:
+        raise ParameterError("theta0", theta0, "0 < theta <= pi/2")
+    a, bt, e = (float(q) for q in (disk.alpha, disk.beta, disk.e))
+
+    def rhs(x, y):
+        return np.asarray(theta_rhs_np(x, y[0], y[1], a, bt, e))
+
+    out = np.empty((2, th.size))
+    scale = max(abs(b0), abs(v00), 1e-300)
+    for mask, end in ((th >= theta0, np.pi / 2), (th < theta0, float(th.min(initial=theta0)))):
+        if not mask.any():
+            continue
+        order = np.argsort(th[mask]) if end > theta0 else np.argsort(-th[mask])
+        pts = th[mask][order]
+        if end == theta0:
+            vals = np.repeat([[b0], [v00]], pts.size, axis=1)
+        else:
+            sol = solve_ivp(
+                rhs,
+                (theta0, end),
+                [b0, v00],
+                method="DOP853",
+                t_eval=pts,
+                rtol=rtol,
+                atol=rtol * 1e-6 * scale,
+            )
+            if not sol.success:
+                raise PrecisionLossError(f"solve_ivp failed: {sol.message}")
+            vals = sol.y
+        idx = np.flatnonzero(mask)[order]
+        out[:, idx] = vals
+    b, v0 = out
+    db = np.asarray(theta_rhs_np(th, b, v0, a, bt, e)[0])
+    return b, db, v0
+
+
+def seed(disk: Disk, solution: str, *, dps: int) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
+    """Initial state (θs, b, v0) of b1 or b2 at θs = π/4, from the hypergeometric form.
+
+    The ODE path needs a starting point for the canonical solutions, which are defined by their
+    behaviour at the singular point θ = 0; it takes them from the closed forms through 2F1 at a
+    well-conditioned tilt, and everything else from integration.
+
+    Examples
+    --------
+    >>> th, b, v0 = seed(Disk.thin(), "regular", dps=20)
+    >>> mpmath.nstr(th, 10)
+    '0.7853981634'
+    """
+    from .equations._numeric import v0_from_db_mp
+    from .hypergeometric import log_solution, regular_solution
+
+    if solution not in ("regular", "log"):
+        raise ParameterError("solution", repr(solution), "'regular' or 'log'")
+    fn = regular_solution if solution == "regular" else log_solution
+    with mpmath.workdps(dps):
+        theta = parse_theta(SEED_THETA, dps)
+        b, db = fn(disk, theta, dps=dps)
+        a, bt, e = (
+            mpmath.mpf(q.numerator) / q.denominator for q in (disk.alpha, disk.beta, disk.e)
+        )
+        return theta, b, v0_from_db_mp(theta, b, db, a, bt, e)
