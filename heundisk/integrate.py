@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import mpmath
 import numpy as np
@@ -34,7 +35,7 @@ from ._numbers import check_dps, parse_theta
 from .errors import ParameterError, PrecisionLossError
 from .parameters import Disk
 
-__all__ = ["SEED_THETA", "evaluate", "evaluate_float64", "seed"]
+__all__ = ["SEED_THETA", "Motion", "evaluate", "evaluate_float64", "integrate_motion", "seed"]
 
 SEED_THETA = "pi/4"
 """Where the ODE path of b1 and b2 takes its initial values (from the hypergeometric form)."""
@@ -263,3 +264,114 @@ def seed(disk: Disk, solution: str, *, dps: int) -> tuple[mpmath.mpf, mpmath.mpf
             mpmath.mpf(q.numerator) / q.denominator for q in (disk.alpha, disk.beta, disk.e)
         )
         return theta, b, v0_from_db_mp(theta, b, db, a, bt, e)
+
+
+@dataclass
+class Motion:
+    r"""A trajectory of the full equations of motion (5)–(10) with the rolling constraint.
+
+    Dimensionless: lengths in r, time in :math:`\sqrt{r/g}`. ``y`` has rows
+    (θ, φ, ψ, θ̇, φ̇, ψ̇, x1, x2) at the times ``t``.
+    """
+
+    disk: Disk
+    t: np.ndarray
+    y: np.ndarray
+
+    def energy_drift(self) -> float:
+        """max |E(t) - E(0)| / |E(0)| along the trajectory."""
+        from .equations._numeric import energy_np
+
+        E = np.asarray(energy_np(self.y, *_floats(self.disk)))
+        return float(np.max(np.abs(E - E[0])) / abs(E[0]))
+
+    def constraint_residual(self) -> float:
+        """max |velocity of the material contact point| along the trajectory (zero if rolling)."""
+        from .equations._numeric import contact_velocity_residual_np, time_rhs_np
+
+        params = _floats(self.disk)
+        xd = np.asarray(time_rhs_np(0.0, self.y, *params))[6:8]
+        res = np.asarray(contact_velocity_residual_np(np.vstack([self.y, xd]), *params))
+        return float(np.max(np.abs(res)))
+
+    def theta_domain_mismatch(self) -> float:
+        """max relative difference of (φ̇, ψ̇)(t) and (b, v0)(θ(t)) of the θ-domain solution.
+
+        The θ-domain solution is integrated independently (:func:`evaluate_float64`) from the
+        trajectory's initial state; this is the bridge from b(θ) to the motion.
+        """
+        theta, phid, psid = self.y[0], self.y[4], self.y[5]
+        b, _, v0 = evaluate_float64(self.disk, theta, theta[0], phid[0], psid[0])
+        scale = max(np.max(np.abs(phid)), np.max(np.abs(psid)))
+        return float(max(np.max(np.abs(b - phid)), np.max(np.abs(v0 - psid))) / scale)
+
+
+def _floats(disk: Disk) -> tuple[float, float, float]:
+    return float(disk.alpha), float(disk.beta), float(disk.e)
+
+
+def integrate_motion(
+    disk: Disk,
+    theta0: float,
+    b0: float,
+    v00: float,
+    thetad0: float = 0.0,
+    *,
+    t_end: float = 100.0,
+    samples: int = 2001,
+    rtol: float = 1e-12,
+) -> Motion:
+    r"""Integrate (5)–(10) in time from a state on the rolling constraint.
+
+    Parameters
+    ----------
+    disk : Disk
+    theta0, b0, v00, thetad0 : float
+        Initial tilt, precession rate φ̇, spin ψ̇ and tilt rate θ̇ (units of :math:`\sqrt{g/r}`);
+        φ, ψ and the contact point start at 0.
+    t_end : float
+        Final time, in units of :math:`\sqrt{r/g}`.
+    samples : int
+        Number of output times (scipy's actual steps via ``t_eval``).
+    rtol : float
+        Relative tolerance of DOP853.
+
+    Returns
+    -------
+    Motion
+
+    Raises
+    ------
+    PrecisionLossError
+        If the integration fails or the tilt leaves (0, π/2) (the disk falls flat or passes
+        the vertical, outside the configuration space of the paper).
+
+    Examples
+    --------
+    >>> m = integrate_motion(Disk.euler_toy(), 1.0, 1.0, -2.0, t_end=10.0)
+    >>> m.energy_drift() < 1e-10, m.theta_domain_mismatch() < 1e-9
+    (True, True)
+    """
+    from scipy.integrate import solve_ivp
+
+    from .equations._numeric import time_rhs_np
+
+    if not 0 < theta0 < math.pi / 2:
+        raise ParameterError("theta0", theta0, "0 < theta0 < pi/2 for a motion in time")
+    params = _floats(disk)
+    y0 = [theta0, 0.0, 0.0, thetad0, b0, v00, 0.0, 0.0]
+    t = np.linspace(0.0, t_end, samples)
+    sol = solve_ivp(
+        lambda _t, y: time_rhs_np(_t, y, *params),
+        (0.0, t_end),
+        y0,
+        method="DOP853",
+        t_eval=t,
+        rtol=rtol,
+        atol=rtol * 1e-2,
+    )
+    if not sol.success:
+        raise PrecisionLossError(f"time integration failed: {sol.message}")
+    if np.any(sol.y[0] <= 0) or np.any(sol.y[0] >= math.pi / 2):
+        raise PrecisionLossError("the tilt left (0, pi/2): the disk fell flat or passed vertical")
+    return Motion(disk, sol.t, sol.y)
