@@ -13,7 +13,7 @@ Two integrators, both independent of the series of (24):
 * arbitrary precision — :func:`evaluate`, a Taylor method in ball arithmetic
   (:mod:`heundisk.taylor`): steps of half the radius of convergence, the targets read off the
   series of the step that covers them, truncation bounded and added to the balls;
-* float64 — :func:`evaluate_float64`, scipy's ``solve_ivp`` (DOP853 at rtol 1e-13, values at
+* float64 — :func:`evaluate_float64`, scipy's ``solve_ivp`` (DOP853 at rtol 3e-14, values at
   the targets through ``t_eval``, i.e. at actual steps, not from the far less accurate dense
   output), forward and backward from θ0.
 
@@ -170,7 +170,7 @@ def evaluate_float64(
     b0: float,
     v00: float,
     *,
-    rtol: float = 1e-13,
+    rtol: float = 3e-14,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """b, db/dθ and v0 at every tilt by scipy's DOP853, forward and backward from θ0.
 
@@ -182,7 +182,9 @@ def evaluate_float64(
     theta0, b0, v00 : float
         The state: tilt, precession rate, spin.
     rtol : float
-        Relative tolerance of the steps (the absolute one is ``rtol * 1e-6 * |state|``).
+        Relative tolerance of the steps (the absolute one is ``rtol * 1e-6 * |state|``); the
+        default is close to the smallest DOP853 accepts (100 machine epsilons). Towards θ = 0
+        the error of b1 grows like (θ0/θ)²: about 1e-12 at θ = θ0/20.
 
     Returns
     -------
