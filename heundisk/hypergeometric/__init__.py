@@ -1,0 +1,38 @@
+"""The Riemann–Papperitz form (22)–(23) of Eq. (21): Gauss 2F1 solutions and their connection.
+
+Modules: :mod:`.exponents` (Riemann scheme, continuous branch), :mod:`.solutions` (2F1 solutions
+on the line Re z = 1/2, real basis), :mod:`.connection` (Frobenius b1, b2 in closed form),
+:mod:`.flint_backend` (the same in rigorous Arb balls).
+"""
+
+from .connection import (
+    connection_matrix,
+    evaluate,
+    frobenius_via_basis,
+    log_coefficient,
+    log_connection,
+    log_solution,
+    regular_solution,
+)
+from .exponents import Exponents, exponents, hypergeometric_parameters, infinity_parameters
+from .flint_backend import Certificate, certified_digits
+from .solutions import complex_solutions, real_basis, wronskian
+
+__all__ = [
+    "Certificate",
+    "Exponents",
+    "certified_digits",
+    "complex_solutions",
+    "connection_matrix",
+    "evaluate",
+    "exponents",
+    "frobenius_via_basis",
+    "hypergeometric_parameters",
+    "infinity_parameters",
+    "log_coefficient",
+    "log_connection",
+    "log_solution",
+    "real_basis",
+    "regular_solution",
+    "wronskian",
+]

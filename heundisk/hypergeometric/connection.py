@@ -1,0 +1,431 @@
+r"""The connection problem in closed form: the Frobenius solutions b1, b2 through Gauss 2F1.
+
+Local variable at θ = 0
+-----------------------
+On the physical line, 1/z = 1 − e^{2iθ} =: x and 1 − 1/z = e^{2iθ} =: ζ, and with
+t = tan(θ/2), x = −4it/(1 − it)². Put α = a1 + b1 = A and β = a2 + b1 = A − C + 1 (real α − β
+is *not* needed; α, β are complex). The local solution of (23) at z = ∞ of exponent c1 = 0 is
+z^{a1}(1−z)^{b1} z^{−A} 2F1(A, A−C+1; A−B+1; 1/z), and on the line
+z^{a1}(1−z)^{b1} z^{−A} = e^{−2 i b1 (π/2 − θ)}. Normalised by b1(0) = 1:
+
+.. math::
+
+    b_1(\theta) = e^{2 i b_1 \theta}\; {}_2F_1(\alpha, \beta; 3; 1 - e^{2i\theta})
+
+(b1 in the exponent is the exponent b1 = conj(a1); the value is real, by Pfaff's transformation
+x ↦ x/(x−1) = conj(x)). No cancellation: the series in x converges for θ < π/6 and mpmath's
+continuation covers θ ∈ [π/6, π/2]; at θ = π/2, x = 2 lies on the cut of 2F1 and the limit from
+Im x < 0 is meant, so x is formed as 2 sin²θ − 2i sinθ |cosθ| (never on the wrong side).
+
+The logarithmic solution
+------------------------
+The solution of exponent c2 = −2 at z = ∞ is degenerate (A − B + 1 = 3 and B − A + 1 = −1). Take
+instead the local solution at ζ = 0 (z = 1), Y(θ) = e^{2 i b1 θ} 2F1(α, β; α+β−2; e^{2iθ}), whose
+expansion at ζ = 1 (A&S 15.3.12 with m = 2, checked numerically) is
+
+.. math::
+
+    {}_2F_1(\alpha,\beta;\alpha+\beta-2;\zeta) = G_1\, x^{-2}\,[1 - (\alpha-2)(\beta-2)\,x]
+    - \tfrac{G_2}{2}\Big[{}_2F_1(\alpha,\beta;3;x)\ln x + \sum_{n\ge0}
+    \tfrac{2(\alpha)_n(\beta)_n}{n!(n+2)!}\, x^n\,
+    (\psi(\alpha+n)+\psi(\beta+n)-\psi(n+1)-\psi(n+3))\Big],
+
+G1 = Γ(α+β−2)/(Γ(α)Γ(β)), G2 = Γ(α+β−2)/(Γ(α−2)Γ(β−2)). Matching powers of t gives
+Y = λ b2 + μ b1 with
+
+.. math::
+
+    \lambda = -\frac{G_1}{16}, \qquad
+    \mu = \lambda\,(8k - 8kp - 2p^2 + 8p - 6)
+          - \frac{G_2}{2}\Big(\ln 4 - \frac{i\pi}{2}
+          + \psi(\alpha) + \psi(\beta) - \psi(1) - \psi(3)\Big),
+
+p = 2 b1 (the exponent), k = (α−2)(β−2), so that
+
+.. math::
+
+    b_2(\theta) = \frac{Y(\theta) - \mu\, b_1(\theta)}{\lambda}.
+
+Two identities of this matching are checked by the tests: the log coefficient
+−G2/(2λ) = 8 G2/G1 equals 2(γ − 2 − δ²) (the paper's C), and the t⁻¹ term equals −2δ λ
+(d1 = −2δ). The normalisation d2 = 0 fixes μ.
+
+Precision
+---------
+The closed forms above do not cancel as θ → 0 (b1 → 1 directly; Y ~ λ t⁻², μ b1 = O(1)). They are
+evaluated at dps + 15 and dps + 30 digits and must agree (else the guard is doubled, then
+PrecisionLossError). The alternative route through the real basis y1, y2 of
+:mod:`~heundisk.hypergeometric.solutions` (:func:`frobenius_via_basis`) does cancel: y1, y2 grow
+like (2θ)⁻² |P| with |connection coefficients| ~ 1, so b1 = p1 y1 + p2 y2 ~ 1 loses about
+2·log10(1/θ) + 1 digits; that route adds ``ceil(2 log10(1/θ)) + 2`` guard digits to the usual 15.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from fractions import Fraction
+
+import mpmath
+
+from .._numbers import check_dps, parse_theta
+from ..errors import ParameterError
+from ..parameters import Disk
+from ._precision import GUARD, agree, stable
+from .exponents import exponents
+from .solutions import _complex_at
+
+__all__ = [
+    "connection_matrix",
+    "evaluate",
+    "frobenius_via_basis",
+    "log_coefficient",
+    "log_connection",
+    "log_solution",
+    "regular_solution",
+]
+
+BACKENDS = ("mpmath", "flint")
+
+
+def log_coefficient(disk: Disk) -> Fraction:
+    """The exact coefficient C = 2(γ − 2 − δ²) of b1·ln t in b2 (forced by the recurrence).
+
+    Examples
+    --------
+    >>> log_coefficient(Disk.thin())
+    Fraction(8, 3)
+    """
+    return 2 * (disk.gamma - 2 - disk.delta**2)
+
+
+class _Closed:
+    """The constants of the closed forms at one working precision (shared by many θ)."""
+
+    def __init__(self, disk: Disk, wp: int):
+        self.wp = wp
+        ex = exponents(disk, wp)
+        with mpmath.workdps(wp):
+            self.b1 = ex.b1
+            self.al = ex.a1 + ex.b1
+            self.be = ex.a2 + ex.b1
+            al, be = self.al, self.be
+            g1 = mpmath.gamma(al + be - 2) / (mpmath.gamma(al) * mpmath.gamma(be))
+            g2 = mpmath.gamma(al + be - 2) * mpmath.rgamma(al - 2) * mpmath.rgamma(be - 2)
+            p, k = 2 * ex.b1, (al - 2) * (be - 2)
+            self.lam = -g1 / 16
+            self.mu = self.lam * (8 * k - 8 * k * p - 2 * p**2 + 8 * p - 6) - g2 / 2 * (
+                mpmath.log(4)
+                - 1j * mpmath.pi / 2
+                + mpmath.psi(0, al)
+                + mpmath.psi(0, be)
+                - mpmath.psi(0, 1)
+                - mpmath.psi(0, 3)
+            )
+            self.g1, self.g2 = g1, g2
+
+    def regular(self, theta: mpmath.mpf) -> tuple[mpmath.mpc, mpmath.mpc]:
+        with mpmath.workdps(self.wp):
+            al, be = self.al, self.be
+            s, c = mpmath.sin(theta), mpmath.cos(theta)
+            x = mpmath.mpc(2 * s**2, -2 * s * abs(c))
+            zeta = 1 - x
+            ph = mpmath.exp(2j * self.b1 * theta)
+            F = mpmath.hyp2f1(al, be, 3, x)
+            dF = al * be / 3 * mpmath.hyp2f1(al + 1, be + 1, 4, x)
+            val = ph * F
+            der = 2j * self.b1 * val + ph * dF * (-2j * zeta)
+            return val, der
+
+    def log(
+        self, theta: mpmath.mpf, reg: tuple[mpmath.mpc, mpmath.mpc] | None = None
+    ) -> tuple[mpmath.mpc, mpmath.mpc]:
+        with mpmath.workdps(self.wp):
+            if reg is None:
+                reg = self.regular(theta)
+            al, be = self.al, self.be
+            s, c = mpmath.sin(theta), mpmath.cos(theta)
+            zeta = mpmath.mpc(1 - 2 * s**2, 2 * s * abs(c))
+            ph = mpmath.exp(2j * self.b1 * theta)
+            cc = al + be - 2
+            F = mpmath.hyp2f1(al, be, cc, zeta)
+            dF = al * be / cc * mpmath.hyp2f1(al + 1, be + 1, cc + 1, zeta)
+            Y = ph * F
+            dY = 2j * self.b1 * Y + ph * dF * (2j * zeta)
+            return (Y - self.mu * reg[0]) / self.lam, (dY - self.mu * reg[1]) / self.lam
+
+
+def _check_backend(backend: str) -> None:
+    if backend not in BACKENDS:
+        raise ParameterError("backend", repr(backend), "one of " + ", ".join(BACKENDS))
+
+
+def _flint_pair(disk: Disk, theta: object, dps: int, which: str) -> tuple[mpmath.mpf, mpmath.mpf]:
+    from .flint_backend import solution_mpf
+
+    return solution_mpf(disk, theta, dps=dps, which=which)
+
+
+def regular_solution(
+    disk: Disk, theta: object, *, dps: int = 30, backend: str = "mpmath"
+) -> tuple[mpmath.mpf, mpmath.mpf]:
+    r"""The Frobenius solution b1 (b1 → 1 as θ → 0) and db1/dθ, from its 2F1 closed form.
+
+    b1(θ) = e^{2 i b1 θ} 2F1(a1 + b1, a2 + b1; 3; 1 − e^{2iθ}), with b1 = conj(a1) the exponent of
+    (23) at z = 1 (see the module docstring).
+
+    Parameters
+    ----------
+    disk : Disk
+    theta : str, int, Fraction or mpmath.mpf
+        Tilt in (0, π/2].
+    dps : int
+        Digits wanted in b1 and in db1/dθ.
+    backend : {"mpmath", "flint"}
+        mpmath (checked at two working precisions) or python-flint balls (certified).
+
+    Returns
+    -------
+    (b1, db1/dθ) : mpmath.mpf
+
+    Raises
+    ------
+    PrecisionLossError
+        If the requested digits cannot be certified.
+
+    Examples
+    --------
+    Against the Frobenius series 1 + (2δ/3) t + (γ/2 + δ²/6) t² + ... at small t:
+
+    >>> toy = Disk.euler_toy()
+    >>> b, db = regular_solution(toy, "1e-4", dps=30)
+    >>> with mpmath.workdps(30):
+    ...     t = mpmath.tan(mpmath.mpf("1e-4") / 2)
+    ...     g, d = toy.numeric(30).gamma, toy.numeric(30).delta
+    ...     series = 1 + 2 * d / 3 * t + (g / 2 + d**2 / 6) * t**2
+    ...     abs(b - series) < 1e-11
+    True
+    """
+    check_dps(dps)
+    _check_backend(backend)
+    if backend == "flint":
+        return _flint_pair(disk, theta, dps, "regular")
+
+    def compute(wp: int) -> tuple[mpmath.mpf, mpmath.mpf]:
+        val, der = _Closed(disk, wp).regular(parse_theta(theta, wp))
+        return mpmath.re(val), mpmath.re(der)
+
+    b, db = stable(compute, dps, GUARD, "regular solution b1")
+    return b, db
+
+
+def log_solution(
+    disk: Disk, theta: object, *, dps: int = 30, backend: str = "mpmath"
+) -> tuple[mpmath.mpf, mpmath.mpf]:
+    r"""The log Frobenius solution b2 = C b1 ln t + t⁻² Σ d_n tⁿ (d0 = 1, d2 = 0), and db2/dθ.
+
+    b2 = (Y − μ b1)/λ with Y = e^{2 i b1 θ} 2F1(α, β; α+β−2; e^{2iθ}) and the constants λ, μ of
+    :func:`log_connection` (closed forms in Γ and ψ; see the module docstring).
+
+    Parameters
+    ----------
+    disk : Disk
+    theta : str, int, Fraction or mpmath.mpf
+        Tilt in (0, π/2].
+    dps : int
+        Digits wanted in b2 and in db2/dθ.
+    backend : {"mpmath", "flint"}
+
+    Returns
+    -------
+    (b2, db2/dθ) : mpmath.mpf
+
+    Examples
+    --------
+    The leading terms t⁻² − 2δ t⁻¹ + C ln t at small t (t = tan(θ/2)):
+
+    >>> toy = Disk.euler_toy()
+    >>> b, _ = log_solution(toy, "1e-3", dps=30)
+    >>> with mpmath.workdps(30):
+    ...     t = mpmath.tan(mpmath.mpf("1e-3") / 2)
+    ...     d = toy.numeric(30).delta
+    ...     C = 2 * (toy.numeric(30).gamma - 2 - d**2)
+    ...     abs(b - (t**-2 - 2 * d / t + C * mpmath.log(t))) < 1e-2
+    True
+    """
+    check_dps(dps)
+    _check_backend(backend)
+    if backend == "flint":
+        return _flint_pair(disk, theta, dps, "log")
+
+    def compute(wp: int) -> tuple[mpmath.mpf, mpmath.mpf]:
+        val, der = _Closed(disk, wp).log(parse_theta(theta, wp))
+        return mpmath.re(val), mpmath.re(der)
+
+    b, db = stable(compute, dps, GUARD, "logarithmic solution b2")
+    return b, db
+
+
+def log_connection(disk: Disk, dps: int = 30) -> tuple[mpmath.mpc, mpmath.mpc]:
+    r"""The constants (λ, μ) of Y = λ b2 + μ b1, Y(θ) = e^{2 i b1 θ} 2F1(α, β; α+β−2; e^{2iθ}).
+
+    Examples
+    --------
+    >>> lam, mu = log_connection(Disk.thin(), dps=20)
+    >>> mpmath.nstr(lam, 8)
+    '(-0.055805758 + 0.027918845j)'
+    """
+    check_dps(dps)
+
+    def compute(wp: int) -> tuple[mpmath.mpc, mpmath.mpc]:
+        c = _Closed(disk, wp)
+        return c.lam, c.mu
+
+    lam, mu = stable(compute, dps, GUARD, "connection constants")
+    return lam, mu
+
+
+def connection_matrix(disk: Disk, dps: int = 30) -> tuple[tuple[mpmath.mpf, ...], ...]:
+    r"""The real matrix M with (b1, b2) = M (y1, y2) for the real basis of :func:`real_basis`.
+
+    Computed from Wronskians at θ = π/2 (they are θ-independent up to Abel's common factor):
+    M = [[W(b1, y2), W(y1, b1)], [W(b2, y2), W(y1, b2)]] / W(y1, y2).
+
+    Examples
+    --------
+    >>> M = connection_matrix(Disk.thin(), dps=20)
+    >>> len(M), len(M[0])
+    (2, 2)
+    """
+    check_dps(dps)
+
+    def compute(wp: int) -> tuple[mpmath.mpf, ...]:
+        th = parse_theta("pi/2", wp)
+        ya, dya = _complex_at(disk, th, wp, second=False)
+        closed = _Closed(disk, wp)
+        r = closed.regular(th)
+        lg = closed.log(th, r)
+        with mpmath.workdps(wp):
+            y1, d1, y2, d2 = mpmath.re(ya), mpmath.re(dya), mpmath.im(ya), mpmath.im(dya)
+            w = y1 * d2 - d1 * y2
+            out = []
+            for f, df in ((mpmath.re(r[0]), mpmath.re(r[1])), (mpmath.re(lg[0]), mpmath.re(lg[1]))):
+                out += [(f * d2 - df * y2) / w, (y1 * df - d1 * f) / w]
+            return tuple(out)
+
+    m = stable(compute, dps, GUARD, "connection matrix")
+    return (m[0], m[1]), (m[2], m[3])
+
+
+def frobenius_via_basis(
+    disk: Disk, theta: object, *, dps: int = 30
+) -> tuple[tuple[mpmath.mpf, mpmath.mpf], tuple[mpmath.mpf, mpmath.mpf]]:
+    """((b1, b1'), (b2, b2')) as M·(y1, y2): an independent route through the z = 0 solutions.
+
+    The combination for b1 cancels as θ → 0 (y1, y2 ~ θ⁻², b1 → 1), so
+    ``ceil(2 log10(1/θ)) + 2`` digits are added to the guard.
+
+    Examples
+    --------
+    >>> (b, _), _ = frobenius_via_basis(Disk.thin(), "0.01", dps=25)
+    >>> r, _ = regular_solution(Disk.thin(), "0.01", dps=25)
+    >>> abs(b - r) < 1e-24
+    True
+    """
+    check_dps(dps)
+    with mpmath.workdps(20):
+        th0 = parse_theta(theta, 20)
+        extra = max(0, math.ceil(2 * float(mpmath.log10(1 / th0)))) + 2
+
+    def compute(wp: int) -> tuple[mpmath.mpf, ...]:
+        th = parse_theta(theta, wp)
+        pi2 = parse_theta("pi/2", wp)
+        closed = _Closed(disk, wp)
+        ya0, dya0 = _complex_at(disk, pi2, wp, second=False)
+        r0 = closed.regular(pi2)
+        l0 = closed.log(pi2, r0)
+        ya, dya = _complex_at(disk, th, wp, second=False)
+        with mpmath.workdps(wp):
+            y1, d1, y2, d2 = mpmath.re(ya0), mpmath.re(dya0), mpmath.im(ya0), mpmath.im(dya0)
+            w = y1 * d2 - d1 * y2
+            u1, e1, u2, e2 = mpmath.re(ya), mpmath.re(dya), mpmath.im(ya), mpmath.im(dya)
+            out = []
+            for f, df in (
+                (mpmath.re(r0[0]), mpmath.re(r0[1])),
+                (mpmath.re(l0[0]), mpmath.re(l0[1])),
+            ):
+                p = (f * d2 - df * y2) / w
+                q = (y1 * df - d1 * f) / w
+                out += [p * u1 + q * u2, p * e1 + q * e2]
+            return tuple(out)
+
+    v = stable(compute, dps, GUARD + extra, "Frobenius solutions via the real basis")
+    return (v[0], v[1]), (v[2], v[3])
+
+
+def evaluate(
+    disk: Disk, thetas: Iterable[object], p: object = 1, q: object = 0, *, dps: int = 30
+) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
+    r"""p·b1 + q·b2 and its θ-derivative at many θ, sharing the constants (exponents, λ, μ).
+
+    Parameters
+    ----------
+    disk : Disk
+    thetas : iterable of str, int, Fraction or mpmath.mpf
+        Tilts in (0, π/2].
+    p, q : number or str
+        Coefficients of b1 and b2 (read exactly; strings like "1/3").
+    dps : int
+        Digits wanted in every value (relative).
+
+    Returns
+    -------
+    list of (b, db/dθ) : mpmath.mpf
+
+    Raises
+    ------
+    PrecisionLossError
+        If a point cannot be certified (e.g. b vanishes there to within 10^-dps).
+
+    Examples
+    --------
+    >>> rows = evaluate(Disk.thin(), ["0.1", "pi/6", "pi/2"], dps=20)
+    >>> rows[1] == regular_solution(Disk.thin(), "pi/6", dps=20)
+    True
+    """
+    from .._numbers import to_fraction
+
+    check_dps(dps)
+    pq = to_fraction(p, "p"), to_fraction(q, "q")
+    thetas = list(thetas)
+    lo, hi = _Closed(disk, dps + GUARD), _Closed(disk, dps + 2 * GUARD)
+
+    def at(closed: _Closed, theta: object) -> tuple[mpmath.mpf, mpmath.mpf]:
+        wp = closed.wp
+        th = parse_theta(theta, wp)
+        with mpmath.workdps(wp):
+            P = mpmath.mpf(pq[0].numerator) / pq[0].denominator
+            Q = mpmath.mpf(pq[1].numerator) / pq[1].denominator
+        r = closed.regular(th)
+        if Q:
+            lg = closed.log(th, r)
+        with mpmath.workdps(wp):
+            val, der = P * mpmath.re(r[0]), P * mpmath.re(r[1])
+            if Q:
+                val, der = val + Q * mpmath.re(lg[0]), der + Q * mpmath.re(lg[1])
+            return val, der
+
+    out = []
+    for theta in thetas:
+        a, b = at(lo, theta), at(hi, theta)
+        if agree(a, b, dps):
+            with mpmath.workdps(dps):
+                out.append((+b[0], +b[1]))
+            continue
+
+        def compute(wp: int, theta: object = theta) -> tuple[mpmath.mpf, mpmath.mpf]:
+            return at(_Closed(disk, wp), theta)
+
+        v = stable(compute, dps, 2 * GUARD, "p*b1 + q*b2")
+        out.append((v[0], v[1]))
+    return out

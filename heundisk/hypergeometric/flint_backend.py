@@ -1,0 +1,243 @@
+r"""An independent backend: the same closed forms in python-flint (Arb) balls, rigorously.
+
+Every number is an Arb ball; ``acb.hypgeom_2f1`` returns a ball that contains the exact value.
+The 2F1 calls need integer-difference flags when a difference is an exact integer but the
+parameters are inexact balls: ``ab=True`` for 2F1(A, B; C; z) (A − B = 2; without it the result is
+NaN near z = ∞) and ``abc=True`` for 2F1(α, β; α+β−2; ζ) (c − a − b = −2). θ enters as a ball of
+radius 10^-(digits+20) around its value parsed at digits + 20, so the certificate covers θ's
+rounding too. ``flint.ctx.prec`` is saved and restored around every call.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+
+import flint
+import mpmath
+
+from .._numbers import check_dps, parse_theta
+from ..errors import ParameterError, PrecisionLossError
+from ..parameters import Disk
+
+__all__ = ["Certificate", "certified_digits", "flint_precision", "solution_ball", "solution_mpf"]
+
+WHICH = ("regular", "log", "basis")
+
+
+@contextmanager
+def flint_precision(bits: int) -> Iterator[None]:
+    """Set ``flint.ctx.prec`` to `bits` inside the block and restore it afterwards.
+
+    Examples
+    --------
+    >>> before = flint.ctx.prec
+    >>> with flint_precision(300):
+    ...     flint.ctx.prec
+    300
+    >>> flint.ctx.prec == before
+    True
+    """
+    saved = flint.ctx.prec
+    try:
+        flint.ctx.prec = bits
+        yield
+    finally:
+        flint.ctx.prec = saved
+
+
+def _q(value) -> flint.arb:
+    return flint.arb(flint.fmpq(value.numerator, value.denominator))
+
+
+def _theta_ball(theta: object, digits: int) -> flint.arb:
+    th = parse_theta(theta, digits + 20)
+    man, exp = th.man_exp
+    mid = flint.arb(int(man)) * flint.arb(2) ** int(exp)
+    return flint.arb(mid, flint.arb(10) ** (-(digits + 20)))
+
+
+def _to_mpf(x: flint.arb) -> mpmath.mpf:
+    man, exp = x.mid().man_exp()
+    return mpmath.mpf((int(man), int(exp)))
+
+
+def _exponents(disk: Disk) -> tuple[flint.acb, flint.acb, flint.acb]:
+    """(a1, a2, b1) as balls, on the same continuous branch as :mod:`.exponents`."""
+    w = flint.acb(flint.arb(9) / 16 - _q(disk.gamma) / 4, -_q(disk.delta) / 4)
+    # e^{-iπ/4} sqrt(i w): principal sqrt of i w, whose real part δ/4 >= 0 keeps it off the cut
+    s = (flint.acb(0, -1) * flint.arb.pi() / 4).exp() * (flint.acb(0, 1) * w).sqrt()
+    q = flint.acb(3) / 4
+    return q + s, q - s, q + s.conjugate()
+
+
+def solution_ball(
+    disk: Disk, theta: object, *, bits: int = 200, which: str = "regular"
+) -> tuple[flint.acb, flint.acb]:
+    r"""A ball enclosure of (b, db/dθ) for b = b1 ("regular"), b2 ("log") or y_a ("basis").
+
+    "basis" is the complex solution y_a = y1 + i y2 of :func:`real_basis` (2F1 with ``ab=True``).
+
+    Parameters
+    ----------
+    disk : Disk
+    theta : str, int, Fraction or mpmath.mpf
+    bits : int
+        Working precision in bits.
+    which : {"regular", "log", "basis"}
+
+    Returns
+    -------
+    (acb, acb)
+
+    Examples
+    --------
+    >>> val, der = solution_ball(Disk.thin(), "pi/6", bits=200)
+    >>> val.imag.contains(0) and val.real.rad() < 1e-50
+    True
+    """
+    if which not in WHICH:
+        raise ParameterError("which", repr(which), "one of " + ", ".join(WHICH))
+    digits = int(bits * math.log10(2)) + 1
+    with flint_precision(bits):
+        th = _theta_ball(theta, digits)
+        a1, a2, b1 = _exponents(disk)
+        I = flint.acb(0, 1)
+        sn, cs = th.sin(), th.cos()
+        if which == "basis":
+            A, C = a1 + b1, 1 + a1 - a2
+            B = A - 2
+            z = flint.acb(flint.arb(1) / 2, cs / sn / 2)
+            dz = flint.acb(0, -1 / (2 * sn**2))
+            logz = z.log()
+            pa = (2 * (a1 * logz).real).exp()
+            F = z.hypgeom_2f1(A, B, C, ab=True)
+            dF = A * B / C * z.hypgeom_2f1(A + 1, B + 1, C + 1, ab=True)
+            val = pa * F
+            return val, pa * ((a1 / z - b1 / (1 - z)) * F + dF) * dz
+        al, be = a1 + b1, a2 + b1
+        cc = al + be - 2
+        x = flint.acb(2 * sn**2, -2 * sn * abs(cs))
+        zeta = 1 - x
+        ph = (2 * I * b1 * th).exp()
+        G = zeta.hypgeom_2f1(al, be, cc, abc=True)
+        dG = al * be / cc * zeta.hypgeom_2f1(al + 1, be + 1, cc + 1, abc=True) * (2 * I * zeta)
+        if th.upper() < 1:
+            F = x.hypgeom_2f1(al, be, 3)
+            dF = al * be / 3 * x.hypgeom_2f1(al + 1, be + 1, 4) * (-2 * I * zeta)
+        else:
+            # near θ = π/2 the ball of x = 1 - e^{2iθ} touches the cut [1, ∞) at x = 2: use the
+            # connection x -> 1 - x = ζ (DLMF 15.10.21), analytic in θ up to and beyond π/2
+            e = 3 - al - be
+            k1 = 2 * e.gamma() * (3 - al).rgamma() * (3 - be).rgamma()
+            k2 = 2 * (-e).gamma() * al.rgamma() * be.rgamma()
+            pw = (2 * I * th * e).exp()
+            H = zeta.hypgeom_2f1(3 - al, 3 - be, 1 + e, abc=True)
+            dH = (3 - al) * (3 - be) / (1 + e) * zeta.hypgeom_2f1(4 - al, 4 - be, 2 + e, abc=True)
+            F = k1 * G + k2 * pw * H
+            dF = k1 * dG + k2 * pw * (2 * I * e * H + dH * (2 * I * zeta))
+        reg = ph * F
+        dreg = 2 * I * b1 * reg + ph * dF
+        if which == "regular":
+            return reg, dreg
+        g1 = cc.gamma() * al.rgamma() * be.rgamma()
+        g2 = cc.gamma() * (al - 2).rgamma() * (be - 2).rgamma()
+        p, k = 2 * b1, (al - 2) * (be - 2)
+        lam = -g1 / 16
+        psi = (
+            flint.arb(4).log()
+            - I * flint.arb.pi() / 2
+            + al.digamma()
+            + be.digamma()
+            - flint.acb(1).digamma()
+            - flint.acb(3).digamma()
+        )
+        mu = lam * (8 * k - 8 * k * p - 2 * p**2 + 8 * p - 6) - g2 / 2 * psi
+        Y = ph * G
+        dY = 2 * I * b1 * Y + ph * dG
+        return (Y - mu * reg) / lam, (dY - mu * dreg) / lam
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """Certified digits of a flint evaluation: of the value, of the derivative, and the balls."""
+
+    value_digits: int
+    derivative_digits: int
+    value: flint.arb
+    derivative: flint.arb
+
+
+def _digits(x: flint.arb) -> int:
+    if not x.is_finite():
+        return 0
+    rad, mag = x.rad(), abs(x.mid())
+    if mag == 0:
+        return 0
+    if rad == 0:
+        return 10**6
+    return max(0, math.floor(float((mag / rad).log() / flint.arb(10).log())))
+
+
+def certified_digits(
+    disk: Disk, theta: object, *, dps: int = 30, which: str = "regular"
+) -> Certificate:
+    r"""The number of decimal digits the flint ball certifies, at a working precision for `dps`.
+
+    Parameters
+    ----------
+    disk : Disk
+    theta : str, int, Fraction or mpmath.mpf
+    dps : int
+        The precision the balls are computed with (≈ 3.33·dps + 40 bits).
+    which : {"regular", "log", "basis"}
+        For "basis" the real part (y1) is certified.
+
+    Returns
+    -------
+    Certificate
+
+    Examples
+    --------
+    >>> cert = certified_digits(Disk.euler_toy(), "pi/6", dps=30)
+    >>> cert.value_digits >= 30
+    True
+    """
+    check_dps(dps)
+    bits = int(dps * 3.33) + 40
+    val, der = solution_ball(disk, theta, bits=bits, which=which)
+    with flint_precision(bits):
+        v, d = val.real, der.real
+        return Certificate(_digits(v), _digits(d), v, d)
+
+
+def solution_mpf(
+    disk: Disk, theta: object, *, dps: int = 30, which: str = "regular"
+) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """(b, db/dθ) as mpf from certified balls; the precision is raised until `dps` digits hold.
+
+    Raises
+    ------
+    PrecisionLossError
+        If even 8 times the starting precision does not certify `dps` digits.
+
+    Examples
+    --------
+    >>> b, db = solution_mpf(Disk.thin(), "1.0", dps=20)
+    >>> mpmath.nstr(b, 20)
+    '1.5270407516424228495'
+    """
+    check_dps(dps)
+    bits = int(dps * 3.33) + 40
+    for _ in range(4):
+        val, der = solution_ball(disk, theta, bits=bits, which=which)
+        with flint_precision(bits):
+            v, d = val.real, der.real
+            ok = min(_digits(v), _digits(d)) >= dps + 1
+        if ok:
+            with mpmath.workdps(dps):
+                return +_to_mpf(v), +_to_mpf(d)
+        bits *= 2
+    raise PrecisionLossError(f"flint balls do not certify {dps} digits at theta={theta!r}")
