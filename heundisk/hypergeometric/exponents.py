@@ -128,7 +128,8 @@ def exponents_from_constants(gamma: object, delta: object, dps: int = 30) -> Exp
     >>> ex = exponents_from_constants(Fraction(10, 3), 0, dps=20)
     >>> mpmath.nstr(ex.a1, 20)
     '(0.75 - 0.52041649986653318382j)'
-    >>> ex.b1 == mpmath.conj(ex.a1)
+    >>> with mpmath.workdps(20):
+    ...     ex.b1 == mpmath.conj(ex.a1)
     True
     """
     check_dps(dps)
