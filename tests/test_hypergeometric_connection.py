@@ -63,9 +63,7 @@ def test_closed_forms_match_frobenius_fast(name):
 def test_closed_forms_match_frobenius_50_thetas(name):
     # 50 tilts spread over (0, π/2], from 10⁻⁶ to π/2 itself
     with mpmath.workdps(80):
-        thetas = [mpmath.mpf(10) ** -6] + [
-            mpmath.pi / 2 * mpmath.mpf(k) / 49 for k in range(1, 50)
-        ]
+        thetas = [mpmath.mpf(10) ** -6] + [mpmath.pi / 2 * mpmath.mpf(k) / 49 for k in range(1, 50)]
         thetas = [mpmath.nstr(t, 70) for t in thetas[:-1]] + ["pi/2"]
     _check(DISKS[name], thetas)
 
@@ -82,7 +80,7 @@ def test_log_coefficient_and_t_minus_one_term(name):
         p, k = 2 * c.b1, (c.al - 2) * (c.be - 2)
         n = disk.numeric(60)
         assert abs(1j * (2 * p - 4 + 4 * k) + 2 * n.delta) < 1e-55
-    assert C == 2 * (disk.gamma - 2 - disk.delta**2)
+    assert 2 * (disk.gamma - 2 - disk.delta**2) == C
 
 
 @pytest.mark.parametrize("theta", ["1e-6", "0.02", "pi/6", "pi/2"])

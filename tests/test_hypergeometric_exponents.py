@@ -1,5 +1,6 @@
 """Riemann scheme (23): exponents re-derived from Eq. (21) with sympy, and the branch continuity."""
 
+import itertools
 from fractions import Fraction
 
 import mpmath
@@ -74,7 +75,7 @@ def test_indicial_equations(name):
             assert abs(r**2 - 1.5 * r + mpmath.mpc(n.gamma, n.delta) / 4) < 1e-48
         for r in (ex.b1, ex.b2):  # same with −δ at z = 1
             assert abs(r**2 - 1.5 * r + mpmath.mpc(n.gamma, -n.delta) / 4) < 1e-48
-        A, B, C = hypergeometric_parameters(disk, dps=50)
+        A, B, _C = hypergeometric_parameters(disk, dps=50)
         assert abs(mpmath.im(A)) < 1e-48 and abs(mpmath.im(B)) < 1e-48
         assert abs(A - B - 2) < 1e-48
         # γ − 2 − δ² > 0 keeps B in [−1/2, 0): 2F1 never terminates, y1 and y2 stay independent
@@ -86,14 +87,14 @@ def test_branch_continuous_through_planar_disk():
     g = Fraction(10, 3)
     vals = [exponents_from_constants(g, Fraction(k, 10**9), dps=30) for k in range(-10, 11)]
     with mpmath.workdps(30):
-        for u, v in zip(vals, vals[1:], strict=False):
+        for u, v in itertools.pairwise(vals):
             for x, y in ((u.a1, v.a1), (u.a2, v.a2), (u.b1, v.b1), (u.b2, v.b2)):
                 assert abs(x - y) < 1e-8
     # the printed formula's principal root jumps there (b1 = a1 at δ = 0): we do not
     with mpmath.workdps(30):
         w0 = mpmath.mpf(9) / 16 - mpmath.mpf(10) / 12
         principal = mpmath.sqrt(mpmath.mpc(w0, 0))
-        near = mpmath.sqrt(mpmath.mpc(w0, -mpmath.mpf(10) ** -9 / 4))
+        near = mpmath.sqrt(mpmath.mpc(w0, -(mpmath.mpf(10) ** -9) / 4))
         assert abs(principal - near) > 1  # the discontinuity that a sweep would hit
 
 

@@ -20,8 +20,8 @@ def _residual(disk, theta, k):
     """|y'' + 3 cot y' − (γ + δ cot) y| / scale at 50 digits, y'' by differences of the exact y'.
 
     The derivative y' comes from the contiguous 2F1; y'' from a difference of y' with step
-    h = min(θ, 1)·10⁻²⁸ at 90 digits (error ~h² ≈ 10⁻⁵⁶; roundoff 10⁻⁹⁰/h ≈ 10⁻⁶²), one-sided (second order)
-    at θ = π/2 where θ + h is outside the domain.
+    h = min(θ, 1)·10⁻²⁸ at 90 digits (error ~(h/θ)² ≈ 10⁻⁵⁶; roundoff 10⁻⁹⁰/h ≈ 10⁻⁶²),
+    one-sided (second order) at θ = π/2 where θ + h is outside the domain.
     """
     wp = 90
     with mpmath.workdps(wp):
