@@ -68,6 +68,17 @@ def test_closed_forms_match_frobenius_50_thetas(name):
     _check(DISKS[name], thetas)
 
 
+@pytest.mark.parametrize(
+    "disk",
+    [Disk(10, 1, 0), Disk(7, 1, 3)],
+    ids=["planar-real-exponents", "very-thick"],
+)
+def test_closed_forms_where_the_radicand_is_positive(disk):
+    # γ < 9/4: Re(9/16 − (γ+iδ)/4) > 0, s (nearly) real; the other side of the branch discussion
+    assert disk.gamma < Fraction(9, 4)
+    _check(disk, ["0.2", "0.9"])
+
+
 @pytest.mark.parametrize("name", sorted(DISKS))
 def test_log_coefficient_and_t_minus_one_term(name):
     # the matching constants: −G2/(2λ) must be C = 2(γ − 2 − δ²) exactly as the recurrence forces,

@@ -3,8 +3,8 @@ r"""The connection problem in closed form: the Frobenius solutions b1, b2 throug
 Local variable at θ = 0
 -----------------------
 On the physical line, 1/z = 1 − e^{2iθ} =: x and 1 − 1/z = e^{2iθ} =: ζ, and with
-t = tan(θ/2), x = −4it/(1 − it)². Put α = a1 + b1 = A and β = a2 + b1 = A − C + 1 (real α − β
-is *not* needed; α, β are complex). The local solution of (23) at z = ∞ of exponent c1 = 0 is
+t = tan(θ/2), x = −4it/(1 − it)². Put α = a1 + b1 = A and β = a2 + b1 = A − C + 1 (β is complex
+even for the planar disk). The local solution of (23) at z = ∞ of exponent c1 = 0 is
 z^{a1}(1−z)^{b1} z^{−A} 2F1(A, A−C+1; A−B+1; 1/z), and on the line
 z^{a1}(1−z)^{b1} z^{−A} = e^{−2 i b1 (π/2 − θ)}. Normalised by b1(0) = 1:
 
