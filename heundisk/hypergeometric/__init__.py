@@ -3,6 +3,13 @@
 Modules: :mod:`.exponents` (Riemann scheme, continuous branch), :mod:`.solutions` (2F1 solutions
 on the line Re z = 1/2, real basis), :mod:`.connection` (Frobenius b1, b2 in closed form),
 :mod:`.flint_backend` (the same in rigorous Arb balls).
+
+Checked against the printed text (re-derived with sympy in ``tests/test_hypergeometric_exponents``):
+(22) is right as printed (sign and factor 4 of the b-coefficient included); (23) is (22) times
+z²(z−1)², with the printed exponents and c1 c2 = 0; A, B, C are as printed, the "x" of
+2F1(a, b; c; x) is z. The one defect is the branch: the printed principal roots give b1 = a1 for the
+planar disk (radicand on the cut) instead of b1 = conj(a1), which every thick disk has; see
+:mod:`.exponents`.
 """
 
 from .connection import (
