@@ -36,12 +36,21 @@ def flint_context(dps: int, cap: int | None = None) -> Iterator[None]:
 
 
 def arb_from_mpf(x) -> flint.arb:
-    """The exact arb of an mpmath mpf (or int/Fraction), no rounding."""
+    """The arb of an mpmath mpf (or int/Fraction), exact for mpf within flint's precision.
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> arb_from_mpf(mpmath.mpf(-1.5))
+    -1.50000000000000
+    """
     import mpmath
 
     if isinstance(x, mpmath.mpf):
-        man, exp = x.man_exp
-        return flint.arb(flint.fmpz(int(man))) * flint.arb(2) ** int(exp) if man else flint.arb(0)
+        sign, man, exp, _ = x._mpf_  # man_exp alone would drop the sign
+        if not man:
+            return flint.arb(0)
+        return flint.arb(flint.fmpz((-1) ** sign * int(man))) * flint.arb(2) ** int(exp)
     if hasattr(x, "numerator"):
         return flint.arb(flint.fmpz(int(x.numerator))) / int(x.denominator)
     return flint.arb(x)

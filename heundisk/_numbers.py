@@ -53,6 +53,8 @@ def to_fraction(value: object, name: str) -> Fraction:
     Fraction(1, 1000)
     >>> to_fraction(0.5, "beta")
     Fraction(1, 2)
+    >>> to_fraction(mpmath.mpf(-1.5), "b0")
+    Fraction(-3, 2)
     >>> to_fraction("nan", "e")
     Traceback (most recent call last):
     ...
@@ -69,8 +71,9 @@ def to_fraction(value: object, name: str) -> Fraction:
     if isinstance(value, mpmath.mpf):
         if not mpmath.isfinite(value):
             raise ParameterError(name, repr(value), "a finite real number")
+        # man_exp drops the sign (mpmath keeps it apart in _mpf_)
         man, exp = value.man_exp
-        return Fraction(int(man)) * Fraction(2) ** int(exp)
+        return Fraction(int(mpmath.sign(value)) * int(man)) * Fraction(2) ** int(exp)
     if isinstance(value, str):
         text = value.strip().replace(" ", "")
         try:

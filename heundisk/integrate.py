@@ -240,12 +240,18 @@ def evaluate_float64(
     return b, db, v0
 
 
-def seed(disk: Disk, solution: str, *, dps: int) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
+def seed(
+    disk: Disk, solution: str, *, dps: int, down_to: object | None = None
+) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
     """Initial state (θs, b, v0) of b1 or b2 at θs = π/4, from the hypergeometric form.
 
     The ODE path needs a starting point for the canonical solutions, which are defined by their
     behaviour at the singular point θ = 0; it takes them from the closed forms through 2F1 at a
     well-conditioned tilt, and everything else from integration.
+
+    If the integration will go down to ``down_to`` < θs, an error of the seed grows there like
+    (θs/down_to)² relative to b1 (the logarithmic mode takes over), so the seed is computed with
+    that many more digits.
 
     Examples
     --------
@@ -259,6 +265,9 @@ def seed(disk: Disk, solution: str, *, dps: int) -> tuple[mpmath.mpf, mpmath.mpf
     if solution not in ("regular", "log"):
         raise ParameterError("solution", repr(solution), "'regular' or 'log'")
     fn = regular_solution if solution == "regular" else log_solution
+    if down_to is not None:
+        low = float(parse_theta(down_to, 20, "down_to"))
+        dps += max(0, math.ceil(2 * math.log10(math.pi / 4 / low))) + 5
     with mpmath.workdps(dps):
         theta = parse_theta(SEED_THETA, dps)
         b, db = fn(disk, theta, dps=dps)

@@ -134,7 +134,7 @@ def _evaluate(
             theta0 = parse_theta(solution.theta0, work, "theta0")
             b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
         else:
-            theta0, b0, v00 = integrate.seed(disk, solution, dps=work)
+            theta0, b0, v00 = integrate.seed(disk, solution, dps=work, down_to=min(thetas))
         return integrate.evaluate(disk, thetas, theta0, b0, v00, dps=work)
 
     evaluate = _basis_method(method)
