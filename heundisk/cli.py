@@ -50,7 +50,47 @@ def _cmd_disks(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks]
+def _add_verify_paper(vsub: argparse._SubParsersAction) -> None:
+    p = vsub.add_parser(
+        "paper",
+        help="check every numbered equation of the paper against the sympy derivation",
+        description="Check the paper's printed equations (1)-(24) and its Frobenius coefficients "
+        "against the derivation from the rigid body; print the verdicts.",
+    )
+    p.add_argument("--format", choices=("markdown", "json"), default="markdown")
+    p.add_argument("--dps", type=int, default=50, help="digits of the numeric checks (default 50)")
+    p.set_defaults(handler=_cmd_verify_paper)
+
+
+def _cmd_verify_paper(args: argparse.Namespace) -> int:
+    from ._numbers import check_dps
+
+    dps = check_dps(args.dps, "--dps")
+    from .equations.paper import STATUSES, check_paper, render_paper_report  # imports sympy
+
+    entries = check_paper(dps)
+    sys.stdout.write(render_paper_report(entries, args.format))
+    return 0 if all(e.status in STATUSES for e in entries) else 1
+
+
+# `heundisk verify WHAT`: each function adds one WHAT (a sub-subcommand) to this list
+VERIFY_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_verify_paper]
+
+
+def _add_verify(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("verify", help="machine checks: `verify paper`")
+    vsub = p.add_subparsers(dest="verify_what", metavar="WHAT")
+
+    def usage(args: argparse.Namespace) -> int:
+        p.print_help(sys.stderr)
+        return 2
+
+    p.set_defaults(handler=usage)
+    for add in VERIFY_COMMANDS:
+        add(vsub)
+
+
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks, _add_verify]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -91,7 +91,7 @@ def lagrangian() -> sp.Expr:
 
 
 @cache
-def contact_velocity() -> sp.Matrix:
+def contact_velocity(raw: bool = False) -> sp.Matrix:
     r"""Velocity of the contact material point, :math:`\dot{\tilde w} + \omega\times(x-\tilde w)`.
 
     Examples
@@ -102,6 +102,10 @@ def contact_velocity() -> sp.Matrix:
     0
     """
     w = centre_of_mass()
+    if raw:  # ω straight from A'A^T, nothing simplified (for numeric checks)
+        A = k.A_matrix(*k.TF[:3])
+        om = k.unhat(k.to_symbols(A.diff(k.t) * A.T))
+        return _velocity(w) + om.cross(k.contact_point() - w)
     v = _velocity(w) + k.spatial_angular_velocity().cross(k.contact_point() - w)
     return v.applyfunc(_n)
 

@@ -32,12 +32,21 @@ import mpmath
 import sympy as sp
 
 from .._numbers import check_dps
-from ..errors import DisagreementError
+from ..errors import DisagreementError, ParameterError
 from . import kinematics as k
 from . import lagrangian, motion, reduction, transforms
 from ._trig import is_zero
 
-__all__ = ["REGISTRY", "PaperEntry", "check_entry", "check_paper", "render_paper_report"]
+__all__ = [
+    "REGISTRY",
+    "STATUSES",
+    "PaperEntry",
+    "check_entry",
+    "check_paper",
+    "render_paper_report",
+]
+
+STATUSES = ("verified", "typo", "wrong")
 
 # -- the paper's symbols ---------------------------------------------------------------------------
 I1, I3, M, r, g, e = k.I1, k.I3, k.M, k.r, k.g, k.e
@@ -110,8 +119,6 @@ def _ce() -> dict[str, sp.Expr]:
 
 def _signed(P: sp.Expr, D: sp.Expr) -> list[sp.Expr]:
     """Residual of "P = ±D": picks the sign by a numeric probe, then returns P ∓ D."""
-    f = sp.lambdify(sorted(P.free_symbols | D.free_symbols, key=str), sp.Matrix([P, D]), "mpmath")
-    del f
     # the sign is decided symbolically: whichever residual is identically zero, else P - D
     for sg in (1, -1):
         if is_zero(P - sg * D, ANG):
@@ -182,7 +189,11 @@ _br9 = (
 P8 = (
     -2 * e * b**2 * M * r**2 * sp.cos(2 * th)
     + 2 * (M * g * r * e - 2 * b * (I3 + M * r**2) * v0) * s
-    + c * (-2 * M * r * (2 * g + b * e * r * v0) + b**2 * (4 * I1 - 4 * I3 + (-4 + e**2) * M * r**2) * s)
+    + c
+    * (
+        -2 * M * r * (2 * g + b * e * r * v0)
+        + b**2 * (4 * I1 - 4 * I3 + (-4 + e**2) * M * r**2) * s
+    )
 ) / (4 * I1 + (4 + e**2) * M * r**2)
 P9 = -2 * a / _den1 * _br9  # numerator "2a": see the reading
 P10 = a * sp.csc(th) * _br10 / (2 * _den1)
@@ -206,7 +217,10 @@ P14 = (
     - ((I3 + 2 * M * r**2) * s + M * r**2 * e * c) * a * b
 )
 P15 = (
-    2 * ((M * r**2 + I3 - I1 - M * r**2 * e**2 / 4) * s * c - M * r**2 * e * (s**2 - c**2) / 2) * a * b
+    2
+    * ((M * r**2 + I3 - I1 - M * r**2 * e**2 / 4) * s * c - M * r**2 * e * (s**2 - c**2) / 2)
+    * a
+    * b
     - (I1 * s**2 + (I3 + M * r**2) * c**2 + M * r**2 * e**2 * s**2 / 4 - M * r**2 * e * s * c) * bd
     - ((I3 + M * r**2) * c - M * r**2 * e * s / 2) * v0d
     + I3 * a * v0 * s
@@ -264,6 +278,21 @@ FROB_B2 = {
     2: -sp.Rational(3, 8) * Ca0 * (gamma + delta**2 / 3)
     + (gamma + delta**2 / 3) * c2s / 2
     - Ca0 * (9 - 14 * delta**2 + 10 * delta**2 * gamma - 4 * delta**4) / (18 * _G),
+}
+
+
+_FROB_B1_TEXT = {
+    1: r"\frac23\delta",
+    2: r"\frac12\gamma+\frac16\delta^2",
+    3: r"-\frac29\delta+\frac{11}{45}\gamma\delta+\frac1{45}\delta^3",
+}
+_FROB_B2_TEXT = {
+    -2: r"\frac{Ca_0}{2(\gamma-2-\delta^2)}",
+    -1: r"-\frac{Ca_0\delta}{\gamma-2-\delta^2}",
+    0: r"c_2",
+    1: r"\frac23\delta c_2-\frac{Ca_0\delta(20\gamma-19-8\delta^2)}{9(\gamma-2-\delta^2)}",
+    2: r"-\frac38Ca_0(\gamma+\frac13\delta^2)+\frac12(\gamma+\frac13\delta^2)c_2"
+    r"-\frac{Ca_0(9-14\delta^2+10\delta^2\gamma-4\delta^4)}{18(\gamma-2-\delta^2)}",
 }
 
 
@@ -356,7 +385,9 @@ def _rat(rng: random.Random, lo: float, hi: float) -> mpmath.mpf:
     return mpmath.mpf(lo) + (mpmath.mpf(hi) - mpmath.mpf(lo)) * mpmath.mpf(n) / 10**6
 
 
-def _numeric_residual(exprs: list[sp.Expr], dps: int, points: int = 5, seed: int = 2007) -> mpmath.mpf:
+def _numeric_residual(
+    exprs: list[sp.Expr], dps: int, points: int = 5, seed: int = 2007
+) -> mpmath.mpf:
     """Largest |residual| / (1 + |terms|) at `points` random points, at `dps` digits."""
     rng = random.Random(seed)
     syms = sorted(set().union(*(x.free_symbols for x in exprs)), key=str)
@@ -404,7 +435,10 @@ def _phi_row_dimless() -> sp.Expr:
 
 
 def _rolling() -> list[sp.Expr]:
-    return list(lagrangian.rolling_residual())
+    # the velocity of the material contact point, unsimplified, with the printed xdot = v0 r u
+    v = lagrangian.contact_velocity(raw=True)
+    u_ = k.u_vector()
+    return list(v.subs({v11: v0 * r * u_[0], v12: v0 * r * u_[1]}))
 
 
 def _coef_21() -> list[sp.Expr]:
@@ -413,14 +447,14 @@ def _coef_21() -> list[sp.Expr]:
 
 
 def _coef(pair, derived) -> Callable[[], list[sp.Expr]]:
-    return lambda: [sp.cancel(pair[0] - derived()[0]), sp.cancel(pair[1] - derived()[1])]
+    return lambda: [pair[0] - derived()[0], pair[1] - derived()[1]]
 
 
 def _ex_root(value, point) -> Callable[[], list[sp.Expr]]:
     def f() -> list[sp.Expr]:
         roots = transforms.riemann_exponents()[point]
         # a printed exponent is right iff it is a root of the derived indicial equation
-        return [sp.expand((value - roots[0]) * (value - roots[1]))]
+        return [(value - roots[0]) * (value - roots[1])]
 
     return f
 
@@ -431,7 +465,7 @@ def _eq23() -> list[sp.Expr]:
     zz = z**2 * (z - 1) ** 2
     p23 = ((1 - A1 - A2) * z * (z - 1) ** 2 + (1 - B1e - B2e) * z**2 * (z - 1)) / zz
     q23 = (A1 * A2 * (1 - z) + B1e * B2e * z + C1 * C2 * z * (z - 1)) / zz
-    return [sp.cancel(sp.expand(p23 - p)), sp.cancel(sp.expand(q23 - q))]
+    return [p23 - p, q23 - q]
 
 
 def _hyp_identity() -> list[sp.Expr]:
@@ -467,13 +501,15 @@ def _hyp_numeric(dps: int) -> mpmath.mpf:
             a2 = mpmath.mpf(3) / 2 - a1
             b1 = mpmath.mpf(3) / 4 + mpmath.sqrt(mpmath.mpf(9) / 16 - (G - Dl * 1j) / 4)
             ha, hb, hc = a1 + b1 + 0, a1 + b1 - 2, 1 + a1 - a2
-            sols = [
-                lambda zz: zz**a1 * (1 - zz) ** b1 * mpmath.hyp2f1(ha, hb, hc, zz),
-                lambda zz: zz**a1
-                * (1 - zz) ** b1
-                * zz ** (1 - hc)
-                * mpmath.hyp2f1(ha + 1 - hc, hb + 1 - hc, 2 - hc, zz),
-            ]
+
+            def sol1(zz, a1=a1, b1=b1, ha=ha, hb=hb, hc=hc):
+                return zz**a1 * (1 - zz) ** b1 * mpmath.hyp2f1(ha, hb, hc, zz)
+
+            def sol2(zz, a1=a1, b1=b1, ha=ha, hb=hb, hc=hc):
+                f = zz ** (1 - hc) * mpmath.hyp2f1(ha + 1 - hc, hb + 1 - hc, 2 - hc, zz)
+                return zz**a1 * (1 - zz) ** b1 * f
+
+            sols = [sol1, sol2]
             zz = mpmath.mpc(_rat(rng, 0.2, 0.4), _rat(rng, 0.1, 0.3))
             for bfun in sols:
                 d0, d1, d2 = mpmath.diffs(bfun, zz, 2)
@@ -488,13 +524,15 @@ def _frob(which: str, key) -> Callable[[], list[sp.Expr]]:
         b1, b2 = derived_frobenius()
         printed = FROB_B1[key] if which == "b1" else FROB_B2[key]
         derived = b1[key] if which == "b1" else b2[key]
-        return [sp.cancel(printed - derived)]
+        return [printed - derived]
 
     return f
 
 
 def _registry() -> list[_Spec]:
-    lost_dot = "OCR lost the dots of v̇11, v̇12 (printed v11, v12); read as accelerations (dimensions)."
+    lost_dot = (
+        "OCR lost the dots of v̇11, v̇12 (printed v11, v12); read as accelerations (dimensions)."
+    )
     return [
         _Spec(
             "(1)",
@@ -505,9 +543,14 @@ def _registry() -> list[_Spec]:
             reading="The numbered (1) prints v_0 without its dot; the same equation displayed just "
             "before it has \\dot v_0. Read \\dot v_0. v_1 = \\dot x free (not yet constrained).",
         ),
-        _Spec("(2)", r"v_0\, r\, u = v_1", _rolling,
-              reading="Compared with the rolling constraint derived from the zero velocity of the "
-              "material rim point at the contact."),
+        _Spec(
+            "(2)",
+            r"v_0\, r\, u = v_1",
+            _rolling,
+            angles=list(k.ANGLES),
+            reading="Compared with the rolling constraint derived from the zero velocity of the "
+            "material rim point at the contact.",
+        ),
         _Spec(
             "(3)",
             r"2(Mr^2+I_3-I_1)\dot\theta\dot\varphi\sin\theta\cos\theta-(I_1\sin^2\theta+(I_3+Mr^2)\cos^2\theta)\ddot\varphi"
@@ -527,12 +570,24 @@ def _registry() -> list[_Spec]:
             _eq(P4, "theta", _mf),
             reading=lost_dot,
         ),
-        _Spec("(5)", r"\dot\theta = a", lambda: [sp.S.Zero],
-              reading="Definition of a; nothing to check."),
-        _Spec("(6)", r"\dot\varphi = b", lambda: [sp.S.Zero],
-              reading="Definition of b; nothing to check."),
-        _Spec("(7)", r"\dot\psi = v_0", lambda: [sp.S.Zero],
-              reading="Definition of v_0 (the spin rate, the generator of the SO(2) symmetry)."),
+        _Spec(
+            "(5)",
+            r"\dot\theta = a",
+            lambda: [sp.S.Zero],
+            reading="Definition of a; nothing to check.",
+        ),
+        _Spec(
+            "(6)",
+            r"\dot\varphi = b",
+            lambda: [sp.S.Zero],
+            reading="Definition of b; nothing to check.",
+        ),
+        _Spec(
+            "(7)",
+            r"\dot\psi = v_0",
+            lambda: [sp.S.Zero],
+            reading="Definition of v_0 (the spin rate, the generator of the SO(2) symmetry).",
+        ),
         _Spec(
             "(8)",
             r"\dot a=\frac{-2eb^2Mr^2\cos2\theta+2(Mgre-2b(I_3+Mr^2)v_0)\sin\theta"
@@ -575,7 +630,9 @@ def _registry() -> list[_Spec]:
             _xacc(P12, k.x2dd),
             reading="Label printed v_{12} (dot lost); read \\dot v_{12} = \\ddot x_2.",
         ),
-        _Spec("(13)", r"v_0\, r\, u = v_1", _rolling, reading="Same as (2)."),
+        _Spec(
+            "(13)", r"v_0\, r\, u = v_1", _rolling, angles=list(k.ANGLES), reading="Same as (2)."
+        ),
         _Spec(
             "(14)",
             r"(I_3+Mr^2)\dot v_0+((I_3+Mr^2)\cos\theta-\tfrac12Mr^2e\sin\theta)\ddot\varphi"
@@ -599,7 +656,7 @@ def _registry() -> list[_Spec]:
         _Spec(
             "(17)",
             r"(\beta+1)v_0'+((\beta+1)\cos\theta-\tfrac12e\sin\theta)b'-((\beta+2)\sin\theta+e\cos\theta)b=0",
-            lambda: [sp.cancel(P17 - _psi_row_dimless())],
+            lambda: [P17 - _psi_row_dimless()],
             angles=[th],
             reading="Derived: (14) divided by M r^2 \\dot\\theta, with \\ddot\\varphi = \\dot\\theta b'.",
         ),
@@ -608,7 +665,7 @@ def _registry() -> list[_Spec]:
             r"((\beta+1)\cos\theta-\tfrac12e\sin\theta)v_0'+(\alpha\sin^2\theta+(\beta+1)\cos^2\theta"
             r"+\tfrac14e^2\sin^2\theta-e\sin\theta\cos\theta)b'-2((1+\beta-\alpha-\tfrac14e^2)\sin\theta\cos\theta"
             r"-\tfrac12e(\sin^2\theta-\cos^2\theta))b-\beta v_0\sin\theta=0",
-            lambda: [sp.cancel(P18 - _phi_row_dimless())],
+            lambda: [P18 - _phi_row_dimless()],
             angles=[th],
             reading="Numbered (18) only; the line without a number is (17). Derived: the φ "
             "equation divided by M r^2 \\dot\\theta.",
@@ -647,12 +704,7 @@ def _registry() -> list[_Spec]:
             "(21u)",
             r"\frac{d^2b}{du^2}-\frac{u}{1+u^2}\frac{db}{du}-\frac{2((2+e^2)\beta+4\alpha(\beta+1)+e\beta u)}"
             r"{\beta e^2+4\alpha(\beta+1)}\frac{1}{(1+u^2)^2}b=0,\quad u=\cot\theta",
-            _coef(
-                (Pu_p, (Pu_q * _D).subs({2 * ((2 + e**2) * beta + 4 * alpha * (beta + 1)) : gamma * _D}) / _D),
-                transforms.cot_form_coefficients,
-            )
-            if False
-            else (lambda: _u_form_residual()),
+            _u_form_residual,
             angles=[],
             reading="Unnumbered equation between (21) and (22). Compared after writing "
             "2((2+e^2)β+4α(β+1))/D = γ and 2eβ/D = δ.",
@@ -672,16 +724,39 @@ def _registry() -> list[_Spec]:
             reading="With the printed a1..c2 substituted (the 'y' in 'c_1 = 0 y c_2 = -2' is "
             "Spanish 'and').",
         ),
-        _Spec("(23) a1", r"a_1=\tfrac34+\sqrt{\tfrac9{16}-\tfrac{\gamma+\delta i}4}", _ex_root(A1, "0"),
-              angles=[], reading="Checked as a root of the derived indicial equation at z = 0."),
-        _Spec("(23) a2", r"a_2=\tfrac34-\sqrt{\tfrac9{16}-\tfrac{\gamma+\delta i}4}", _ex_root(A2, "0"),
-              angles=[]),
-        _Spec("(23) b1", r"b_1=\tfrac34+\sqrt{\tfrac9{16}-\tfrac{\gamma-\delta i}4}", _ex_root(B1e, "1"),
-              angles=[], reading="Exponents at z = 1."),
-        _Spec("(23) b2", r"b_2=\tfrac34-\sqrt{\tfrac9{16}-\tfrac{\gamma-\delta i}4}", _ex_root(B2e, "1"),
-              angles=[]),
-        _Spec("(23) c1", r"c_1=0", _ex_root(C1, "infinity"), angles=[],
-              reading="Exponents at z = ∞ in the convention b ~ z^{-c}."),
+        _Spec(
+            "(23) a1",
+            r"a_1=\tfrac34+\sqrt{\tfrac9{16}-\tfrac{\gamma+\delta i}4}",
+            _ex_root(A1, "0"),
+            angles=[],
+            reading="Checked as a root of the derived indicial equation at z = 0.",
+        ),
+        _Spec(
+            "(23) a2",
+            r"a_2=\tfrac34-\sqrt{\tfrac9{16}-\tfrac{\gamma+\delta i}4}",
+            _ex_root(A2, "0"),
+            angles=[],
+        ),
+        _Spec(
+            "(23) b1",
+            r"b_1=\tfrac34+\sqrt{\tfrac9{16}-\tfrac{\gamma-\delta i}4}",
+            _ex_root(B1e, "1"),
+            angles=[],
+            reading="Exponents at z = 1.",
+        ),
+        _Spec(
+            "(23) b2",
+            r"b_2=\tfrac34-\sqrt{\tfrac9{16}-\tfrac{\gamma-\delta i}4}",
+            _ex_root(B2e, "1"),
+            angles=[],
+        ),
+        _Spec(
+            "(23) c1",
+            r"c_1=0",
+            _ex_root(C1, "infinity"),
+            angles=[],
+            reading="Exponents at z = ∞ in the convention b ~ z^{-c}.",
+        ),
         _Spec("(23) c2", r"c_2=-2", _ex_root(C2, "infinity"), angles=[]),
         _Spec(
             "(23) 2F1",
@@ -706,7 +781,7 @@ def _registry() -> list[_Spec]:
         *[
             _Spec(
                 f"b1 u^{n}",
-                sp.latex(FROB_B1[n].subs(delta, sp.Symbol("delta")), mode="plain"),
+                _FROB_B1_TEXT[n],
                 _frob("b1", n),
                 angles=[],
                 reading="Coefficient of u^n in b1/a0, u = tan(θ/2)." if n == 1 else "",
@@ -716,7 +791,7 @@ def _registry() -> list[_Spec]:
         *[
             _Spec(
                 f"b2 {lab}",
-                sp.latex(FROB_B2[key]),
+                _FROB_B2_TEXT[key],
                 _frob("b2", key),
                 angles=[],
                 reading=(
@@ -741,7 +816,7 @@ def _u_form_residual() -> list[sp.Expr]:
     p, q = transforms.cot_form_coefficients()
     # the printed constant is written through alpha, beta, e; the derived one through γ, δ
     gd = {gamma: reduction.gamma_expr, delta: reduction.delta_expr}
-    return [sp.cancel(Pu_p - p), sp.cancel(_dimless(Pu_q) - q.subs(gd))]
+    return [Pu_p - p, _dimless(Pu_q) - q.subs(gd)]
 
 
 REGISTRY: list[_Spec] = []
@@ -776,7 +851,9 @@ def _check(spec: _Spec, dps: int) -> PaperEntry:
         )
     else:
         num = _numeric_residual(res, dps) if any(x != 0 for x in res) else mpmath.mpf(0)
-        ev.append(f"numeric: max |residual| = {mpmath.nstr(num, 3)} at 5 random points, {dps} digits")
+        ev.append(
+            f"numeric: max |residual| = {mpmath.nstr(num, 3)} at 5 random points, {dps} digits"
+        )
     if sym_ok != (num < tol):
         raise DisagreementError(f"{spec.label}: symbolic and numeric verdicts disagree")
     if sym_ok and spec.corrected is None:
@@ -784,8 +861,12 @@ def _check(spec: _Spec, dps: int) -> PaperEntry:
     if sym_ok and spec.corrected is not None:
         # the content verifies but a notation slip was recorded (e.g. x for z)
         return PaperEntry(
-            spec.label, spec.printed, spec.kind, "; ".join([*ev, f"differs: {spec.what}"]),
-            spec.corrected, spec.reading,
+            spec.label,
+            spec.printed,
+            spec.kind,
+            "; ".join([*ev, f"differs: {spec.what}"]),
+            spec.corrected,
+            spec.reading,
         )
     if spec.corrected_residual is None:
         return PaperEntry(
@@ -798,12 +879,27 @@ def _check(spec: _Spec, dps: int) -> PaperEntry:
         raise DisagreementError(f"{spec.label}: the recorded correction does not verify")
     ev.append(f"corrected form: residual ≡ 0, numeric {mpmath.nstr(cnum, 3)}")
     ev.append(f"differs: {spec.what}")
-    return PaperEntry(spec.label, spec.printed, spec.kind, "; ".join(ev), spec.corrected, spec.reading)
+    return PaperEntry(
+        spec.label, spec.printed, spec.kind, "; ".join(ev), spec.corrected, spec.reading
+    )
+
+
+def _check_dps(dps: int) -> None:
+    check_dps(dps)
+    if dps < 20:
+        # verified means a residual below 10**-(dps - 10): fewer digits prove nothing
+        raise ParameterError("--dps", dps, "an integer >= 20 for the paper check")
 
 
 def check_entry(label: str, dps: int = 50) -> PaperEntry:
-    """Check one entry of the registry by its label (e.g. ``"(19)"``)."""
-    check_dps(dps)
+    """Check one entry of the registry by its label (e.g. ``"(19)"``).
+
+    Examples
+    --------
+    >>> check_entry("(19)").status
+    'typo'
+    """
+    _check_dps(dps)
     for spec in _specs():
         if spec.label == label:
             return _check(spec, dps)
@@ -822,28 +918,27 @@ def check_paper(dps: int = 50) -> list[PaperEntry]:
     -------
     list of PaperEntry
     """
-    check_dps(dps)
-    if dps < 15:
-        raise ValueError  # pragma: no cover
+    _check_dps(dps)
     return [_check(spec, dps) for spec in _specs()]
 
 
 def render_paper_report(entries: list[PaperEntry], fmt: str = "markdown") -> str:
-    """Render the entries as a Markdown table (with the corrected forms) or as JSON.
+    r"""Render the entries as a Markdown table (with the corrected forms) or as JSON.
 
     Examples
     --------
-    >>> e = PaperEntry("(5)", r"\\dot\\theta = a", "verified", "definition")
+    >>> e = PaperEntry("(5)", r"\dot\theta = a", "verified", "definition")
     >>> print(render_paper_report([e]).splitlines()[2])
-    | (5) | verified | `\\dot\\theta = a` | definition |  |
+    | (5) | verified | `\dot\theta = a` | definition |  |
     """
     if fmt == "json":
         return json.dumps([asdict(x) for x in entries], indent=2, ensure_ascii=False) + "\n"
     if fmt != "markdown":
-        from ..errors import ParameterError
-
         raise ParameterError("fmt", fmt, "one of 'markdown', 'json'")
-    lines = ["| eq. | status | printed (as read) | evidence | reading (OCR) |", "|---|---|---|---|---|"]
+    lines = [
+        "| eq. | status | printed (as read) | evidence | reading (OCR) |",
+        "|---|---|---|---|---|",
+    ]
     for x in entries:
         cells = [x.label, x.status, f"`{x.printed}`", x.evidence, x.reading]
         lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
@@ -851,7 +946,9 @@ def render_paper_report(entries: list[PaperEntry], fmt: str = "markdown") -> str
     if bad:
         lines += ["", "## Corrections", ""]
         for x in bad:
-            lines.append(f"- **{x.label}** ({x.status}): `{x.corrected}`. {x.evidence.split('differs: ')[-1]}")
+            lines.append(
+                f"- **{x.label}** ({x.status}): `{x.corrected}`. {x.evidence.split('differs: ')[-1]}"
+            )
     counts = {st: sum(x.status == st for x in entries) for st in ("verified", "typo", "wrong")}
     lines += ["", "Summary: " + ", ".join(f"{v} {k_}" for k_, v in counts.items()), ""]
     return "\n".join(lines)
