@@ -43,6 +43,7 @@ __all__ = [
     "PaperEntry",
     "check_entry",
     "check_paper",
+    "paper_check_document",
     "render_paper_report",
 ]
 
@@ -441,6 +442,70 @@ def _rolling() -> list[sp.Expr]:
     return list(v.subs({v11: v0 * r * u_[0], v12: v0 * r * u_[1]}))
 
 
+PW = sp.Matrix([a * cf + v0 * s * sf, a * sf - v0 * cf * s, b + v0 * c])
+PO = sp.Matrix(
+    [
+        -a * sp.sin(k.psi) + b * sp.cos(k.psi) * s,
+        -a * sp.cos(k.psi) - b * s * sp.sin(k.psi),
+        b * c + v0,
+    ]
+)
+PL = (
+    -M * g * r * s
+    + (I1 + M * r**2 * e**2 / 4) * (a**2 + b**2 * s**2) / 2
+    + M * (v11**2 + v12**2) / 2
+    + M * r**2 * a**2 / 2
+    + M * r**2 * b**2 * c**2 / 2
+    + M * r * v11 * (a * s * sf - b * c * cf)
+    - M * r * v12 * (a * cf * s + b * c * sf)
+    + I3 * (b * c + v0) ** 2 / 2
+    + M
+    * r
+    * e
+    / 2
+    * (v11 * (b * cf * s + a * sf * c) + v12 * (b * sf * s - a * c * cf) - b**2 * r * c * s)
+    - M * g * r * e * c / 2
+)
+
+
+def _omega_raw(body: bool = False) -> sp.Matrix:
+    A = k.A_matrix(*k.TF[:3])
+    W = A.T * A.diff(k.t) if body else A.diff(k.t) * A.T
+    return k.unhat(k.to_symbols(W))
+
+
+def _lagrangian_raw() -> sp.Expr:
+    A = k.A_matrix(*k.TF[:3])
+    zf = A[:, 2]
+    Om = k.unhat(k.to_symbols(A.T * A.diff(k.t)))
+    uf = sp.Matrix([-sp.cos(k.TF[1]), -sp.sin(k.TF[1]), 0])
+    yf = uf.cross(zf)
+    wf = sp.Matrix([k.TF[3], k.TF[4], 0]) + r * yf + r * e / 2 * zf
+    zd = k.to_symbols(zf.diff(k.t))
+    wd = k.to_symbols(wf.diff(k.t))
+    T = I1 / 2 * zd.dot(zd) + I3 / 2 * Om[2] ** 2 + M / 2 * wd.dot(wd)
+    return T - M * g * k.to_symbols(wf[2])
+
+
+def _A_checks() -> list[sp.Expr]:
+    A = k.A_matrix()
+    zv, uv = A[:, 2], k.u_vector()
+    yv = uv.cross(zv)
+    return [
+        *(A.T * A - sp.eye(3)),
+        A.det() - 1,
+        *(k.A_matrix(0, sp.pi / 2, sp.pi) - sp.eye(3)),
+        *(zv.cross(yv) - uv),
+        yv[2] - s,
+    ]
+
+
+def _kane() -> list[sp.Expr]:
+    from .kane import kane_raw_residuals
+
+    return kane_raw_residuals()
+
+
 def _coef_21() -> list[sp.Expr]:
     P, Q = reduction.second_order_coefficients()
     return [P21_P - P, _dimless(P21_Q) - Q]
@@ -534,6 +599,45 @@ def _registry() -> list[_Spec]:
         "OCR lost the dots of v̇11, v̇12 (printed v11, v12); read as accelerations (dimensions)."
     )
     return [
+        _Spec(
+            "A (§2.2)",
+            r"A(\theta,\varphi,\psi)\in SO(3);\ A(0,\pi/2,\pi)=I;\ u=z\times y,\ "
+            r"u=(-\cos\varphi,-\sin\varphi,0)",
+            _A_checks,
+            angles=list(k.ANGLES),
+            reading="The matrix A as printed; checked: orthogonal, det 1, identity at the stated "
+            "initial position, and u = z × y with y = u × z, y_3 = sin θ > 0.",
+        ),
+        _Spec(
+            "ω (§2.2)",
+            r"\omega=(\dot\theta\cos\varphi+\dot\psi\sin\theta\sin\varphi,\ "
+            r"\dot\theta\sin\varphi-\dot\psi\cos\varphi\sin\theta,\ \dot\varphi+\dot\psi\cos\theta)",
+            lambda: list(PW - _omega_raw()),
+            angles=list(k.ANGLES),
+            reading=r"Derived from \hat\omega = \dot A A^{-1} (unsimplified).",
+        ),
+        _Spec(
+            "Ω (§2.2)",
+            r"\Omega=(-\dot\theta\sin\psi+\dot\varphi\cos\psi\sin\theta,\ "
+            r"-\dot\theta\cos\psi-\dot\varphi\sin\theta\sin\psi,\ \dot\varphi\cos\theta+\dot\psi)",
+            lambda: list(PO - _omega_raw(body=True)),
+            angles=list(k.ANGLES),
+            reading=r"Derived from \hat\Omega = A^{-1}\dot A (unsimplified).",
+        ),
+        _Spec(
+            "L (§2.3)",
+            r"L=-Mgr\sin\theta+\tfrac12(I_1+\tfrac14Mr^2e^2)(\dot\theta^2+\dot\varphi^2\sin^2\theta)"
+            r"+\tfrac12M\dot x^2+\tfrac12Mr^2\dot\theta^2+\tfrac12Mr^2\dot\varphi^2\cos^2\theta"
+            r"+Mr\dot x_1(\dot\theta\sin\theta\sin\varphi-\dot\varphi\cos\theta\cos\varphi)"
+            r"-Mr\dot x_2(\dot\theta\cos\varphi\sin\theta+\dot\varphi\cos\theta\sin\varphi)"
+            r"+\tfrac12I_3(\dot\varphi\cos\theta+\dot\psi)^2+\tfrac12Mre[\dot x_1(\dot\varphi\cos\varphi\sin\theta"
+            r"+\dot\theta\sin\varphi\cos\theta)+\dot x_2(\dot\varphi\sin\varphi\sin\theta-\dot\theta\cos\theta\cos\varphi)"
+            r"-\dot\varphi^2r\cos\theta\sin\theta]-\tfrac12Mgre\cos\theta",
+            lambda: [PL - _lagrangian_raw()],
+            angles=list(k.ANGLES),
+            reading="Unnumbered Lagrangian of §2.3 (second form); compared with T - V of the rigid "
+            "body, T = ½I1|ż|² + ½I3(Ω³)² + ½M|dw̃/dt|², unsimplified.",
+        ),
         _Spec(
             "(1)",
             r"I_3(\dot v_0+\ddot\varphi\cos\theta-\dot\theta\dot\varphi\sin\theta)+Mr\langle\dot v_1,u\rangle"
@@ -629,6 +733,15 @@ def _registry() -> list[_Spec]:
             r"+ar\csc\theta(\dots\text{ bracket of (10) }\dots)\sin\varphi\big)",
             _xacc(P12, k.x2dd),
             reading="Label printed v_{12} (dot lost); read \\dot v_{12} = \\ddot x_2.",
+        ),
+        _Spec(
+            "Kane e=0 vs (8)-(10)",
+            r"\ddot\theta,\ddot\varphi,\ddot\psi\text{ of the thin rolling disc by Kane's method}",
+            _kane,
+            angles=list(k.ANGLES),
+            reading="Independent cross-check (sympy.physics.mechanics, yaw/lean/spin "
+            "coordinates, contact point at rest) mapped by θ = π/2 - q2, φ = q1 + π, ψ = q3; the "
+            "map is checked on the symmetry axis and on ω.",
         ),
         _Spec(
             "(13)", r"v_0\, r\, u = v_1", _rolling, angles=list(k.ANGLES), reading="Same as (2)."
@@ -952,3 +1065,38 @@ def render_paper_report(entries: list[PaperEntry], fmt: str = "markdown") -> str
     counts = {st: sum(x.status == st for x in entries) for st in ("verified", "typo", "wrong")}
     lines += ["", "Summary: " + ", ".join(f"{v} {k_}" for k_, v in counts.items()), ""]
     return "\n".join(lines)
+
+
+def paper_check_document(entries: list[PaperEntry], dps: int = 50) -> str:
+    """The text of ``docs/paper-check.md``: an introduction, the table and the corrections."""
+    from .. import __version__
+
+    bad = [x for x in entries if x.status != "verified"]
+    listing = ", ".join(f"{x.label} ({x.status})" for x in bad) or "none"
+    head = f"""# Machine check of the equations of Cendra & Díaz (2007)
+
+Generated by `scripts/write_paper_check.py` (heundisk {__version__}); do not edit by hand.
+Reproduce with `heundisk verify paper` (Markdown) or `heundisk verify paper --format json`.
+
+Every equation below was transcribed from the OCR text of the paper (`printed`, with the reading
+chosen where the OCR is damaged) and compared with the derivation of `heundisk.equations`: the
+Lagrangian of the rigid body, the rolling constraint derived from the zero velocity of the material
+contact point, the Lagrange–d'Alembert equations, the reduction to θ, and the changes of variable.
+A verdict is symbolic (a trigonometric normal form / `cancel` of a residual that must vanish) and
+is confirmed numerically at random points at {dps} digits.
+
+**Result:** {len(entries)} entries, {len(entries) - len(bad)} verified, {len(bad)} not: {listing}.
+
+Notes on the derivation beyond the printed equations:
+
+- The rolling constraint derived from the rigid body is exactly the paper's (2), ẋ = ψ̇ r u.
+- The printed (19)–(20) divide by (β+1)cosθ − (e/2)sinθ, which vanishes at tanθ = 2(β+1)/e,
+  inside (0, π/2) for every e > 0. The system (17)–(18) itself has determinant sin²θ·D/4 ≠ 0,
+  so the explicit db/dθ, dv0/dθ of `heundisk.equations.reduction` (and of the generated
+  `theta_rhs_np/_mp`) are regular on all of (0, π/2].
+- (21) and the Heun form (24) are reproduced exactly for general α, β, e; an independent
+  derivation by Kane's method (`sympy.physics.mechanics`) agrees at e = 0.
+- The numerator of the prefactor of (9) is lost in the OCR text; see its reading.
+
+"""
+    return head + render_paper_report(entries, "markdown")
