@@ -103,3 +103,18 @@ def test_numpy_functions_vectorize():
     assert db.shape == dv0.shape == (7,)
     for i, t in enumerate(th):
         assert db[i] == pytest.approx(N.theta_rhs_np(t, 1.0, 2.0, *TOY)[0], rel=1e-14)
+
+
+def test_theta_rhs_is_regular_where_printed_19_20_divide_by_zero():
+    # (19)-(20) divide by (beta+1) cos(theta) - (e/2) sin(theta): zero at tan(theta) = 2(beta+1)/e
+    a, b, e = TOY
+    th0 = np.arctan(2 * (b + 1) / e)
+    assert 0 < th0 < np.pi / 2
+    db, dv0 = N.theta_rhs_np(np.array([th0 - 1e-9, th0, th0 + 1e-9]), 1.0, 2.0, a, b, e)
+    assert np.all(np.isfinite(db)) and np.all(np.isfinite(dv0))
+    assert np.ptp(db) < 1e-7 and np.ptp(dv0) < 1e-7
+    # and it agrees there with the time equations (phi'' / theta', psi'' / theta')
+    y = np.array([th0, 0.0, 0.0, 0.3, 1.0, 2.0, 0.0, 0.0])
+    d = N.time_rhs_np(0.0, y, a, b, e)
+    assert d[4] / y[3] == pytest.approx(db[1], rel=1e-12)
+    assert d[5] / y[3] == pytest.approx(dv0[1], rel=1e-12)

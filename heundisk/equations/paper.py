@@ -35,7 +35,7 @@ from .._numbers import check_dps
 from ..errors import DisagreementError, ParameterError
 from . import kinematics as k
 from . import lagrangian, motion, reduction, transforms
-from ._trig import is_zero
+from ._trig import is_zero, normal
 
 __all__ = [
     "REGISTRY",
@@ -506,6 +506,18 @@ def _kane() -> list[sp.Expr]:
     return kane_raw_residuals()
 
 
+def _gamma_delta() -> list[sp.Expr]:
+    _, Q = reduction.second_order_coefficients()
+    # -Q is affine in cot θ: evaluate at θ = π/2 (cot = 0) and the slope from θ = π/4 (cot = 1)
+    g0 = -Q.subs(th, sp.pi / 2)
+    d0 = -Q.subs(th, sp.pi / 4) - g0
+    D = beta * e**2 + 4 * alpha * (beta + 1)
+    g_pr = (2 * (2 + e**2) * beta + 8 * alpha * (beta + 1)) / D
+    d_pr = 2 * beta * e / D
+    # and -Q - g0 - d0 cot θ vanishes identically (the affine form itself)
+    return [g_pr - g0, d_pr - d0, sp.together(normal(-Q - g0 - d0 * sp.cot(th), [th]))]
+
+
 def _coef_21() -> list[sp.Expr]:
     P, Q = reduction.second_order_coefficients()
     return [P21_P - P, _dimless(P21_Q) - Q]
@@ -812,6 +824,15 @@ def _registry() -> list[_Spec]:
             r"b''=-3\cot\theta\,b'+\frac{2((2+e^2)\beta+4\alpha(\beta+1)+e\beta\cot\theta)}{\beta e^2+4\alpha(\beta+1)}b",
             _coef_21,
             angles=[th],
+        ),
+        _Spec(
+            "γ, δ (after 22)",
+            r"\gamma=\frac{2(2+e^2)\beta+8\alpha(\beta+1)}{\beta e^2+4\alpha(\beta+1)},\ "
+            r"\delta=\frac{2\beta e}{\beta e^2+4\alpha(\beta+1)}",
+            _gamma_delta,
+            angles=[],
+            reading="Compared with -Q(θ) of the derived (21) = γ + δ cot θ (the constant and the "
+            "cot θ parts read off the derived coefficient).",
         ),
         _Spec(
             "(21u)",
