@@ -19,7 +19,6 @@ def test_importing_numeric_module_does_not_import_sympy():
     assert out.stdout.strip() == "False"
 
 
-@pytest.mark.slow
 def test_numeric_module_is_current():
     from heundisk.equations.codegen import NUMERIC_PATH, generate_source
 

@@ -20,6 +20,7 @@ False
 
 from __future__ import annotations
 
+from functools import cache
 from pathlib import Path
 
 import sympy as sp
@@ -213,6 +214,7 @@ def _specs() -> list[tuple[str, str, list[str], list[sp.Expr], str]]:
     ]
 
 
+@cache
 def generate_source() -> str:
     """The text of ``_numeric.py`` (numpy and mpmath versions of every function).
 

@@ -1120,4 +1120,20 @@ Notes on the derivation beyond the printed equations:
 - The numerator of the prefactor of (9) is lost in the OCR text; see its reading.
 
 """
-    return head + render_paper_report(entries, "markdown")
+    dbdt, dv0dt = reduction.first_order_system()
+    derived = f"""
+## Derived forms to use instead of the implicit (19)–(20)
+
+Dimensionless (M = r = 1; b = φ̇, v0 = ψ̇ as functions of θ, D = βe² + 4α(β+1)):
+
+$$\\frac{{db}}{{d\\theta}} = {sp.latex(dbdt)}$$
+
+$$\\frac{{dv_0}}{{d\\theta}} = {sp.latex(dv0dt)}$$
+
+$$v_0(\\theta, b, b') = {sp.latex(reduction.v0_from_db().subs(db, sp.Symbol("b'")))}$$
+
+Energy integral (E in units of M g r, time in units of √(r/g)):
+
+$$\\dot\\theta^2 = {sp.latex(reduction.theta_dot_squared())}$$
+"""
+    return head + render_paper_report(entries, "markdown") + derived
