@@ -82,7 +82,14 @@ def to_symbols(expr: sp.Expr) -> sp.Expr:
 
 
 def to_functions(expr: sp.Expr) -> sp.Expr:
-    """Inverse of :func:`to_symbols` for coordinates and speeds (for differentiation in t)."""
+    """Inverse of :func:`to_symbols` for coordinates and speeds (for differentiation in t).
+
+    Examples
+    --------
+    >>> sp.diff(to_functions(thetad * sp.sin(theta)), t) == to_functions(
+    ...     sp.Symbol("x")).diff(t) + sp.diff(TF[0].diff(t) * sp.sin(TF[0]), t)
+    True
+    """
     rep = {}
     for f, q, qd in zip(TF, COORDS, SPEEDS, strict=True):
         rep[qd] = f.diff(t)
@@ -103,7 +110,13 @@ def hat(x: sp.Matrix) -> sp.Matrix:
 
 
 def unhat(m: sp.Matrix) -> sp.Matrix:
-    """The vector of an antisymmetric 3x3 matrix (inverse of :func:`hat`)."""
+    """The vector of an antisymmetric 3x3 matrix (inverse of :func:`hat`).
+
+    Examples
+    --------
+    >>> unhat(hat(sp.Matrix([1, 2, 3]))).T
+    Matrix([[1, 2, 3]])
+    """
     return sp.Matrix([m[2, 1], m[0, 2], m[1, 0]])
 
 

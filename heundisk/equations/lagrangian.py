@@ -81,7 +81,13 @@ def kinetic_energy() -> sp.Expr:
 
 
 def potential_energy() -> sp.Expr:
-    r""":math:`V = M g \tilde w_3 = M g r (\sin\theta + \tfrac e2 \cos\theta)`."""
+    r""":math:`V = M g \tilde w_3 = M g r (\sin\theta + \tfrac e2 \cos\theta)`.
+
+    Examples
+    --------
+    >>> potential_energy()
+    M*e*g*r*cos(theta)/2 + M*g*r*sin(theta)
+    """
     return sp.expand(k.M * k.g * centre_of_mass()[2])
 
 

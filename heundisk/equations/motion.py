@@ -151,6 +151,14 @@ def contact_accelerations(dimensionless: bool = False) -> dict[sp.Symbol, sp.Exp
     r""":math:`\ddot x_1, \ddot x_2` (the paper's :math:`\dot v_{11}, \dot v_{12}`, Eqs. (11)–(12)).
 
     The time derivative of the rolling constraint with ψ̈ from :func:`accelerations`.
+
+    Examples
+    --------
+    With no tilt rate the spin is steady, and the contact point turns with the precession:
+
+    >>> acc = contact_accelerations(dimensionless=True)
+    >>> sp.cancel(acc[k.x1dd].subs(k.thetad, 0))
+    phid*psid*sin(phi)
     """
     rep = _constraint_substitution()
     acc = accelerations(dimensionless)

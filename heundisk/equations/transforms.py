@@ -180,13 +180,28 @@ def hypergeometric_parameters(a1, a2, b1, b2, c1, c2) -> tuple[sp.Expr, sp.Expr,
 
     Riemann's reduction: a = a1 + b1 + c1, b = a1 + b1 + c2, c = 1 + a1 - a2 (requires the
     Fuchs relation a1 + a2 + b1 + b2 + c1 + c2 = 1, checked in the tests).
+
+    Examples
+    --------
+    For (23), c1 = 0 and c2 = -2, so b = a - 2:
+
+    >>> x1, x2, y1, y2 = sp.symbols("a1 a2 b1 b2")
+    >>> hypergeometric_parameters(x1, x2, y1, y2, 0, -2)
+    (a1 + b1, a1 + b1 - 2, a1 - a2 + 1)
     """
     return a1 + b1 + c1, a1 + b1 + c2, 1 + a1 - a2
 
 
 @cache
 def heun_form_coefficients() -> tuple[sp.Expr, sp.Expr]:
-    r"""(p, q) of (24): :math:`b_{tt} + p\, b_t + q\, b = 0` for t = tan(θ/2)."""
+    r"""(p, q) of (24): :math:`b_{tt} + p\, b_t + q\, b = 0` for t = tan(θ/2).
+
+    Examples
+    --------
+    >>> p, q = heun_form_coefficients()
+    >>> sp.factor(q)
+    2*(delta*t**2 - delta - 2*gamma*t)/(t*(t**2 + 1)**2)
+    """
     sprime = 1 / (1 + sp.cos(th))  # dt/dθ = (1 + t**2)/2 = 1/(1 + cos θ)
     sdd = sp.sin(th) / (1 + sp.cos(th)) ** 2
     p, q = _transform(t, sprime, sdd, {_S: 2 * t / (1 + t**2), _C: (1 - t**2) / (1 + t**2)})
