@@ -105,6 +105,7 @@ class _Spec:
     kind: str = "typo"  # status when the printed form fails and the corrected one holds
     what: str = ""  # what differs (for typo / wrong)
     numeric_only: Callable[[int], mpmath.mpf] | None = None  # extra numeric check
+    alternative: tuple[str, Callable[[], list[sp.Expr]]] | None = None  # rejected OCR reading
 
 
 # -- derived quantities ----------------------------------------------------------------------------
@@ -717,6 +718,7 @@ def _registry() -> list[_Spec]:
             r"\dot b=-\frac{2a}{4I_1I_3+(4I_1+I_3e^2)Mr^2}\big(ebI_3Mr^2+b(4I_1(I_3+Mr^2)"
             r"+I_3(-2I_3+(-2+e^2)Mr^2))\cot\theta-2I_3(I_3+Mr^2)v_0\csc\theta\big)",
             _acc(P9, k.phidd),
+            alternative=("numerator a", _acc(P9 / 2, k.phidd)),
             reading="The numerator of the prefactor is lost in the OCR (its place holds the last "
             "line of (8)). Read 2a: \\dot b must be a multiple of a (Eqs. (14)-(15) have no "
             "term free of \\dot\\theta), and 2a is the only constant multiple consistent with "
@@ -990,6 +992,15 @@ def _check(spec: _Spec, dps: int) -> PaperEntry:
         )
     if sym_ok != (num < tol):
         raise DisagreementError(f"{spec.label}: symbolic and numeric verdicts disagree")
+    if spec.alternative is not None:
+        name, alt = spec.alternative
+        ares = alt()
+        a_ok = _zero(ares, spec.angles)
+        anum = _numeric_residual(ares, dps)
+        ev.append(
+            f"rejected reading '{name}': residual {'≡ 0' if a_ok else '≢ 0'}, "
+            f"numeric {mpmath.nstr(anum, 3)}"
+        )
     if sym_ok and spec.corrected is None:
         return PaperEntry(spec.label, spec.printed, "verified", "; ".join(ev), None, spec.reading)
     if sym_ok and spec.corrected is not None:
