@@ -292,7 +292,125 @@ def _cmd_plot_planar(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [_add_disks, _add_table, _add_plot]
+def _add_verify_paper(vsub: argparse._SubParsersAction) -> None:
+    p = vsub.add_parser(
+        "paper",
+        help="check every numbered equation of the paper against the sympy derivation",
+        description="Check the paper's printed equations (1)-(24) and its Frobenius coefficients "
+        "against the derivation from the rigid body; print the verdicts.",
+    )
+    p.add_argument("--format", choices=("markdown", "json"), default="markdown")
+    p.add_argument("--dps", type=int, default=50, help="digits of the numeric checks (default 50)")
+    p.set_defaults(handler=_cmd_verify_paper)
+
+
+def _cmd_verify_paper(args: argparse.Namespace) -> int:
+    from ._numbers import check_dps
+
+    dps = check_dps(args.dps, "--dps")
+    from .equations.paper import STATUSES, check_paper, render_paper_report  # imports sympy
+
+    entries = check_paper(dps)
+    sys.stdout.write(render_paper_report(entries, args.format))
+    return 0 if all(e.status in STATUSES for e in entries) else 1
+
+
+VERIFY_GRID = "1e-6,0.05,0.3,pi/6,1.0,1.4,pi/2"
+
+
+def _add_verify_methods(vsub: argparse._SubParsersAction) -> None:
+    p = vsub.add_parser(
+        "methods",
+        help="cross-validate the heun, hypergeometric and ode methods on a grid",
+        description="Evaluate one solution by the three methods and count the agreeing digits; "
+        "exit 1 if any point agrees to fewer than --dps digits.",
+    )
+    _add_method_check_options(p)
+    p.set_defaults(handler=_cmd_verify_methods)
+
+
+def _add_method_check_options(p: argparse.ArgumentParser) -> None:
+    _add_disk_options(p)
+    _add_solution_options(p)
+    p.add_argument("--theta", default=VERIFY_GRID, help=f"grid (default {VERIFY_GRID})")
+    p.add_argument("--dps", type=int, default=30, help="digits that must agree (default 30)")
+    p.add_argument("--format", choices=FORMATS, default="markdown", help="output format")
+
+
+def _methods_report(args: argparse.Namespace):
+    from ._numbers import check_dps
+    from .grid import parse_grid
+    from .verify import compare_methods
+
+    dps = check_dps(args.dps, "--dps")
+    disk = _disk_from_args(args)
+    solution = _solution_from_args(args)
+    thetas = parse_grid(args.theta, dps + 10)
+    return compare_methods(disk, thetas, solution=solution, dps=dps)
+
+
+def _cmd_verify_methods(args: argparse.Namespace) -> int:
+    report = _methods_report(args)
+    sys.stdout.write(report.render(args.format))
+    return 0 if report.ok else 1
+
+
+def _cmd_verify_all(args: argparse.Namespace) -> int:
+    """`heundisk verify`: the paper check and the three-method check, one Markdown summary."""
+    from ._numbers import check_dps
+
+    dps = check_dps(args.dps, "--dps")
+    from .equations.paper import STATUSES, check_paper
+
+    entries = check_paper(max(dps, 50))
+    counts = {s: sum(e.status == s for e in entries) for s in STATUSES}
+    paper_ok = all(e.status in STATUSES for e in entries)
+    report = _methods_report(args)
+    lines = [
+        "# heundisk verify",
+        "",
+        "| check | result | passed |",
+        "|---|---|---|",
+        "| paper: printed equations vs derivation | "
+        + ", ".join(f"{n} {s}" for s, n in counts.items())
+        + f" (of {len(entries)}) | {'yes' if paper_ok else 'NO'} |",
+        f"| methods: heun, hypergeometric, ode on {len(report.theta)} tilts, {report.disk!r} | "
+        f"at least {report.min_digits} of {report.dps} digits agree | "
+        f"{'yes' if report.ok else 'NO'} |",
+        "",
+        "Details: `heundisk verify paper`, `heundisk verify methods`.",
+    ]
+    sys.stdout.write("\n".join(lines) + "\n")
+    return 0 if paper_ok and report.ok else 1
+
+
+# `heundisk verify WHAT`: each function adds one WHAT (a sub-subcommand) to this list
+VERIFY_COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [
+    _add_verify_paper,
+    _add_verify_methods,
+]
+
+
+def _add_verify(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "verify",
+        help="machine checks: `verify paper`, `verify methods`; alone, both with a summary",
+        description="Without WHAT: run the paper check and the method check (options as for "
+        "`verify methods`) and print a Markdown summary; exit 0 only when both hold.",
+    )
+    vsub = p.add_subparsers(dest="verify_what", metavar="WHAT", parser_class=_Parser)
+    _add_method_check_options(p)
+    p.set_defaults(handler=_cmd_verify_all)
+    for add in VERIFY_COMMANDS:
+        add(vsub)
+
+
+COMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [
+    _add_disks,
+    _add_table,
+    _add_verify,
+    _add_plot,
+]
 
 
 def build_parser() -> argparse.ArgumentParser:

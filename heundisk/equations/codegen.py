@@ -20,6 +20,7 @@ False
 
 from __future__ import annotations
 
+from functools import cache
 from pathlib import Path
 
 import sympy as sp
@@ -234,6 +235,7 @@ def _wanted(name: str, kind: str) -> bool:
     return kind != "arb" or name in ("theta_rhs", "v0_from_db", "db_from_v0")
 
 
+@cache
 def generate_source() -> str:
     """The text of ``_numeric.py`` (numpy and mpmath versions of every function).
 
