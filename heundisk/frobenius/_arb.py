@@ -1,0 +1,42 @@
+"""Ball-arithmetic helpers: a scoped flint precision and exact conversions to and from mpmath."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from fractions import Fraction
+
+import flint
+import mpmath
+from flint import arb, fmpq
+
+__all__ = ["arb_from_fraction", "arb_from_mpf", "mpf_from_arb", "working_precision"]
+
+
+@contextmanager
+def working_precision(bits: int) -> Iterator[None]:
+    """Set ``flint.ctx.prec`` to `bits` inside the block, restoring it afterwards."""
+    old = flint.ctx.prec
+    flint.ctx.prec = bits
+    try:
+        yield
+    finally:
+        flint.ctx.prec = old
+
+
+def arb_from_fraction(q: Fraction) -> arb:
+    """The ball of the rational `q` at the current precision (exact if dyadic and short)."""
+    return arb(fmpq(q.numerator, q.denominator))
+
+
+def arb_from_mpf(x: mpmath.mpf) -> arb:
+    """The exact ball (radius 0) of the binary number `x`."""
+    man, exp = x.man_exp
+    return arb((int(man), int(exp)))
+
+
+def mpf_from_arb(a: arb, dps: int) -> mpmath.mpf:
+    """The midpoint of `a` rounded once to `dps` digits."""
+    man, exp = a.mid().man_exp()
+    with mpmath.workdps(dps):
+        return +mpmath.mpf((int(man), int(exp)))

@@ -1,0 +1,2 @@
+def evaluate_float64(*a, **k):
+    raise NotImplementedError

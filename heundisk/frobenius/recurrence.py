@@ -1,0 +1,185 @@
+r"""Coefficient recurrences of the Heun form (24), at the singular point t = 0 and at ordinary points.
+
+With :math:`t = \tan(\theta/2)`, Eq. (21) becomes (24),
+
+.. math::
+
+    P_2(t)\, b'' + P_1(t)\, b' + P_0(t)\, b = 0, \qquad
+    P_2 = t(1+t^2)^2,\quad P_1 = (3-t^2)(1+t^2),\quad P_0 = -(2\delta + 4\gamma t - 2\delta t^2).
+
+**At t = 0.** Inserting :math:`b = \sum c_n t^n` and collecting :math:`t^{n-1}` gives
+
+.. math::
+
+    n(n+2)\, c_n = 2\delta c_{n-1} + (4\gamma - 2(n-2)^2)\, c_{n-2} - 2\delta c_{n-3}
+                   - (n-4)(n-6)\, c_{n-4},
+
+(the indicial polynomial is n(n+2): exponents 0 and −2). For the logarithmic solution
+:math:`b_2 = C\, b_1 \ln t + t^{-2} \sum d_n t^n`, one has
+:math:`L[b_1 \ln t] = 2(1+t^2)^2 b_1' + 2(1-t^4)\, b_1/t` for the operator L of (24), whence
+
+.. math::
+
+    n(n-2)\, d_n = 2\delta d_{n-1} + (4\gamma - 2(n-4)^2)\, d_{n-2} - 2\delta d_{n-3}
+                   - (n-6)(n-8)\, d_{n-4}
+                   - C\,[2(n-1) c_{n-2} + 4(n-4) c_{n-4} + 2(n-7) c_{n-6}].
+
+At n = 2 the left side vanishes: with :math:`d_0 = 1`, :math:`d_1 = -2\delta` this forces
+:math:`C = 2(\gamma - 2 - \delta^2)`, and :math:`d_2` is free (fixed to 0 by convention).
+
+**At an ordinary point** :math:`t_0 > 0`, with :math:`P_i(t_0+x) = \sum_k p_{i,k} x^k` and
+:math:`b = \sum a_n x^n`, the coefficient of :math:`x^n` gives :math:`a_{n+2}` from the five
+previous ones.
+
+The functions are generic in the number type: they run on :class:`~fractions.Fraction` (exact) and
+on ``flint.arb`` balls (rigorous enclosures) alike.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from math import comb
+from typing import Any
+
+__all__ = [
+    "log_coefficient_value",
+    "log_series",
+    "regular_series",
+    "shifted_polynomials",
+    "taylor_series",
+]
+
+Num = Any  # Fraction or flint.arb
+
+
+def regular_series(gamma: Num, delta: Num, n: int, one: Num = Fraction(1)) -> list[Num]:
+    """Coefficients c_0..c_{n-1} of b1 = Σ c_k t^k (c_0 = one) from the four-term recurrence.
+
+    Examples
+    --------
+    >>> regular_series(Fraction(10, 3), Fraction(0), 4)
+    [Fraction(1, 1), Fraction(0, 1), Fraction(5, 3), Fraction(0, 1)]
+    """
+    c: list[Num] = []
+    for k in range(n):
+        if k == 0:
+            c.append(one)
+            continue
+        s = 2 * delta * c[k - 1]
+        if k >= 2:
+            s += (4 * gamma - 2 * (k - 2) ** 2) * c[k - 2]
+        if k >= 3:
+            s -= 2 * delta * c[k - 3]
+        if k >= 4:
+            s -= (k - 4) * (k - 6) * c[k - 4]
+        c.append(s / (k * (k + 2)))
+    return c
+
+
+def log_coefficient_value(gamma: Num, delta: Num) -> Num:
+    """C = 2(γ − 2 − δ²), the coefficient of b1·ln t in b2 (forced at n = 2 of the d-recurrence)."""
+    return 2 * (gamma - 2 - delta * delta)
+
+
+def log_series(
+    gamma: Num, delta: Num, n: int, c: list[Num] | None = None, one: Num = Fraction(1)
+) -> tuple[Num, list[Num]]:
+    """C and d_0..d_{n-1} of b2 = C b1 ln t + t^-2 Σ d_k t^k, with d_0 = one, d_2 = 0.
+
+    Parameters
+    ----------
+    c : list, optional
+        The regular coefficients c_0..c_{n-3} (computed if not given).
+
+    Examples
+    --------
+    >>> C, d = log_series(Fraction(3), Fraction(0), 5)
+    >>> C, d
+    (Fraction(2, 1), [Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1), Fraction(-1, 1)])
+    """
+    if c is None or len(c) < n:
+        c = regular_series(gamma, delta, max(n, 1), one)
+    C = log_coefficient_value(gamma, delta)
+    zero = one * 0
+    d: list[Num] = []
+    for k in range(n):
+        if k == 0:
+            d.append(one)
+            continue
+        if k == 2:
+            d.append(zero)
+            continue
+        s = 2 * delta * d[k - 1]
+        if k >= 2:
+            s += (4 * gamma - 2 * (k - 4) ** 2) * d[k - 2]
+        if k >= 3:
+            s -= 2 * delta * d[k - 3]
+        if k >= 4:
+            s -= (k - 6) * (k - 8) * d[k - 4]
+        g = zero
+        if k >= 2:
+            g += 2 * (k - 1) * c[k - 2]
+        if k >= 4:
+            g += 4 * (k - 4) * c[k - 4]
+        if k >= 6:
+            g += 2 * (k - 7) * c[k - 6]
+        s -= C * g
+        d.append(s / (k * (k - 2)))
+    return C, d
+
+
+# P2, P1, P0 of (24) as coefficient lists in t (P0 depends on gamma, delta)
+_P2 = (0, 1, 0, 2, 0, 1)
+_P1 = (3, 0, 2, 0, -1)
+
+
+def shifted_polynomials(gamma: Num, delta: Num, t0: Num) -> tuple[list[Num], ...]:
+    """Coefficients of P2(t0+x), P1(t0+x), P0(t0+x) in powers of x (a Taylor shift)."""
+    P0 = (-2 * delta, -4 * gamma, 2 * delta)
+
+    def shift(P: tuple) -> list[Num]:
+        out = []
+        for k in range(len(P)):
+            acc = t0 * 0
+            for j in range(k, len(P)):
+                if not (isinstance(P[j], int) and P[j] == 0):
+                    acc += comb(j, k) * P[j] * t0 ** (j - k)
+            out.append(acc)
+        return out
+
+    return shift(_P2), shift(_P1), shift(P0)
+
+
+def taylor_series(
+    gamma: Num, delta: Num, t0: Num, a0: Num, a1: Num, n: int, polys: tuple | None = None
+) -> list[Num]:
+    """Taylor coefficients a_0..a_{n-1} at the ordinary point t0 of the solution with b(t0) = a0,
+    b'(t0) = a1 (t0 > 0).
+
+    Examples
+    --------
+    The planar thin disk (γ = 10/3, δ = 0) at t0 = 1, b = 1, b' = 0: b'' = γ at θ = π/2, i.e.
+    a_2 = (−P0(1)/P2(1))/2 = 4γ/(2·4):
+
+    >>> taylor_series(Fraction(10, 3), Fraction(0), Fraction(1), Fraction(1), Fraction(0), 3)
+    [Fraction(1, 1), Fraction(0, 1), Fraction(5, 3)]
+    """
+    p2, p1, p0 = polys if polys is not None else shifted_polynomials(gamma, delta, t0)
+    a: list[Num] = [a0, a1][:n]
+    for m in range(n - 2):
+        # coefficient of x^m of P2 b'' + P1 b' + P0 b, solved for a_{m+2}
+        s = a0 * 0
+        for k in range(1, 6):
+            j = m + 2 - k
+            if j >= 2:
+                s += p2[k] * ((j * (j - 1)) * a[j])
+        for k in range(5):
+            j = m + 1 - k
+            if j >= 1:
+                s += p1[k] * (j * a[j])
+        for k in range(3):
+            j = m - k
+            if j >= 0:
+                s += p0[k] * a[j]
+        a.append(-s / (p2[0] * ((m + 2) * (m + 1))))
+    return a

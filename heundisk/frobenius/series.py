@@ -1,0 +1,89 @@
+r"""The two canonical Frobenius solutions at t = 0, summed with a proven tail bound.
+
+:math:`b_1 = \sum c_n t^n` (c_0 = 1) and
+:math:`b_2 = C\, b_1 \ln t + t^{-2} D(t)`, :math:`D = \sum d_n t^n` (d_0 = 1, d_2 = 0), both in ball
+arithmetic. The series converge for |t| < 1 (singular points ±i); they are summed only on
+:math:`0 < t \le T_0` with :math:`T_0 \approx 0.17`, where :math:`T_0^N` falls fast, and continued
+beyond by :mod:`heundisk.frobenius.continuation`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from flint import arb, arb_poly
+
+from . import bounds
+from .recurrence import log_series, regular_series
+
+__all__ = ["FrobeniusCentre", "frobenius_centre"]
+
+
+@dataclass
+class FrobeniusCentre:
+    """Coefficients of b1 and of D at t = 0, with their majorants, for ``0 < t <= T0``."""
+
+    C: arb
+    c: arb_poly
+    d: arb_poly
+    dc: arb_poly
+    dd: arb_poly
+    N: int
+    s: int
+    K1: arb
+    K2: arb
+    eta: arb  # upper bound of t on the region (R = 1)
+
+    def tails(self, eta: arb | None = None) -> tuple[arb, arb, arb, arb]:
+        """Value and derivative tails of b1 and of D for 0 < t <= eta."""
+        e = self.eta if eta is None else eta
+        one = arb(1)
+        tv1, td1 = bounds.tail_bounds(self.K1, self.s, self.N, e, one)
+        tvD, tdD = bounds.tail_bounds(self.K2, self.s, self.N, e, one)
+        return tv1, td1, tvD, tdD
+
+    def evaluate(
+        self, t: arb, p: arb, q: arb, tails: tuple[arb, arb, arb, arb] | None = None
+    ) -> tuple[arb, arb]:
+        """b = p b1 + q b2 and db/dt at 0 < t <= eta, tails included in the radius."""
+        tv1, td1, tvD, tdD = self.tails() if tails is None else tails
+        b1 = self.c(t) + arb(0, tv1)
+        b1t = self.dc(t) + arb(0, td1)
+        if q == 0:
+            return p * b1, p * b1t
+        D = self.d(t) + arb(0, tvD)
+        Dt = self.dd(t) + arb(0, tdD)
+        lt = t.log()
+        inv = 1 / t
+        inv2 = inv * inv
+        w = p + q * self.C * lt
+        val = w * b1 + q * inv2 * D
+        der = w * b1t + q * self.C * b1 * inv + q * inv2 * (Dt - 2 * inv * D)
+        return val, der
+
+
+def frobenius_centre(gamma: arb, delta: arb, eta: arb, bits: int) -> FrobeniusCentre:
+    """Build the t = 0 expansions with enough terms for `bits` bits on 0 < t <= eta."""
+    N = bounds.terms_for(bits, float(eta.abs_upper()), 8.0)
+    one = arb(1)
+    while True:
+        c = regular_series(gamma, delta, N + 1, one)
+        C, d = log_series(gamma, delta, N + 1, c, one)
+        s = bounds.frobenius_exponent(gamma, delta, N)
+        if s is not None:
+            K1 = bounds.majorant_constant(c, one, s)
+            while s < 400:
+                K2 = bounds.majorant_constant(d, one, s)
+                if bounds.log_exponent_ok(gamma, delta, C, K1, K2, s, N):
+                    break
+                s += 1
+                K1 = bounds.majorant_constant(c, one, s)
+            fc = FrobeniusCentre(
+                C, arb_poly(c), arb_poly(d), arb_poly(c).derivative(), arb_poly(d).derivative(),
+                N, s, K1, K2, eta,
+            )
+            tv1, _, tvD, _ = fc.tails()
+            # accept when both tails are below 2^-bits relative to the leading coefficients
+            if tv1 < arb(2) ** (-bits) and tvD < arb(2) ** (-bits):
+                return fc
+        N = int(N * 1.25) + 8

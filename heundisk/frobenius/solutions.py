@@ -1,0 +1,181 @@
+r"""The canonical solutions b1, b2 of (24) as functions of θ, to a requested number of digits.
+
+One engine serves single points and tables: θ is read with
+:func:`~heundisk._numbers.parse_theta`, :math:`t = \tan(\theta/2)` is formed in ball arithmetic,
+the point is summed in its region (:mod:`~heundisk.frobenius.continuation`) and
+:math:`db/d\theta = (1+t^2)/2 \cdot db/dt`. A result is returned only when its ball certifies
+``dps`` significant digits (plus a few guard bits); otherwise the work is redone at a higher
+precision, and after a cap :class:`~heundisk.errors.PrecisionLossError` is raised.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from fractions import Fraction
+
+import mpmath
+from flint import arb
+
+from .._numbers import check_dps, parse_theta, to_fraction
+from ..errors import ParameterError, PrecisionLossError
+from ..parameters import Disk
+from ._arb import arb_from_fraction, arb_from_mpf, mpf_from_arb, working_precision
+from .continuation import Expansions, expansions
+
+__all__ = ["evaluate", "evaluate_balls", "log_solution", "regular_solution"]
+
+_GUARD_BITS = 24
+_CHECK_BITS = 6
+_MAX_RETRIES = 4
+
+
+def _bits(dps: int) -> int:
+    return int(math.ceil(dps * math.log2(10)))
+
+
+def _coefficient(value: object, name: str) -> arb:
+    """An exact ball for p or q (mpf exactly, anything else through an exact Fraction)."""
+    if isinstance(value, mpmath.mpf):
+        return arb_from_mpf(value)
+    if isinstance(value, arb):
+        return value
+    return arb_from_fraction(to_fraction(value, name))
+
+
+def evaluate_balls(
+    exp: Expansions, thetas: list[mpmath.mpf], p: arb, q: arb
+) -> list[tuple[arb, arb]]:
+    """Balls of b = p b1 + q b2 and db/dθ at each θ (an mpf taken as exact), at ``exp.prec``."""
+    with working_precision(exp.prec):
+        ts = [(arb_from_mpf(th) / 2).tan() for th in thetas]
+        regions = [exp.locate(float(t.mid())) for t in ts]
+        cache: dict[int, tuple] = {}
+        out: list[tuple[arb, arb]] = []
+        for t, r in zip(ts, regions, strict=True):
+            if r not in cache:
+                if r == 0:
+                    cache[r] = exp.frob.tails()
+                else:
+                    cache[r] = exp.centres[r - 1].combined(p, q)
+            if r == 0:
+                val, der = exp.frob.evaluate(t, p, q, cache[r])
+            else:
+                P, dP, tv, td = cache[r]
+                x = t - exp.centres[r - 1].t0b
+                val = P(x) + arb(0, tv)
+                der = dP(x) + arb(0, td)
+            out.append((val, der * (1 + t * t) / 2))
+        return out
+
+
+def _ok(ball: arb, need: int) -> bool:
+    return ball.rel_accuracy_bits() >= need
+
+
+def _resolve(disk: Disk) -> tuple[Fraction, Fraction]:
+    if not isinstance(disk, Disk):
+        raise ParameterError("disk", repr(disk), "a heundisk.Disk")
+    return disk.gamma, disk.delta
+
+
+def evaluate(
+    disk: Disk, thetas: Iterable[object], p: object = 1, q: object = 0, *, dps: int = 30
+) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
+    r"""b = p·b1 + q·b2 and db/dθ at many θ, every returned digit correct to `dps` digits.
+
+    The expansions are built once per (disk, precision) and cached; each θ costs a few
+    polynomial evaluations in C (python-flint ``arb_poly``).
+
+    Parameters
+    ----------
+    disk : Disk
+        The disk; its γ and δ enter Eq. (24).
+    thetas : iterable of str, int, Fraction or mpmath.mpf
+        Tilts in (0, π/2] (``"pi/2"`` allowed); read with :func:`~heundisk._numbers.parse_theta`.
+    p, q : number, str or mpmath.mpf
+        Coefficients of b1 and b2 (an mpf is taken as the exact binary number it holds).
+    dps : int
+        Significant decimal digits wanted (1 to 10000).
+
+    Returns
+    -------
+    list of (mpf, mpf)
+        (b, db/dθ) at each θ, rounded once to `dps` digits.
+
+    Raises
+    ------
+    PrecisionLossError
+        If a value cannot be certified (e.g. b or db/dθ vanishes at θ) after raising the precision.
+
+    Examples
+    --------
+    At θ = π/2 for the planar thin disk, checked against Eq. (21) by numerical differentiation:
+
+    >>> disk = Disk.thin()
+    >>> [(b, db)] = evaluate(disk, ["pi/2"], dps=20)
+    >>> f = lambda th: evaluate(disk, [th], dps=40)[0][0]
+    >>> with mpmath.workdps(30):
+    ...     th = mpmath.pi / 2
+    ...     r = mpmath.diff(f, th, 2) + 3 * mpmath.cot(th) * mpmath.diff(f, th) - 10 * f(th) / 3
+    >>> abs(r) < 1e-20
+    True
+    """
+    check_dps(dps)
+    gamma, delta = _resolve(disk)
+    need = _bits(dps) + _CHECK_BITS
+    prec = _bits(dps) + _GUARD_BITS
+    parse_dps = dps + 20
+    ths = [parse_theta(th, parse_dps) for th in thetas]
+    pb, qb = _coefficient(p, "p"), _coefficient(q, "q")
+    results: list[tuple[arb, arb] | None] = [None] * len(ths)
+    todo = list(range(len(ths)))
+    for _attempt in range(_MAX_RETRIES + 1):
+        exp = expansions(gamma, delta, prec)
+        balls = evaluate_balls(exp, [ths[i] for i in todo], pb, qb)
+        left = []
+        for i, (v, dv) in zip(todo, balls, strict=True):
+            if _ok(v, need) and _ok(dv, need):
+                results[i] = (v, dv)
+            else:
+                left.append(i)
+        todo = left
+        if not todo:
+            break
+        prec = 2 * prec
+    if todo:
+        th = mpmath.nstr(ths[todo[0]], 20)
+        raise PrecisionLossError(
+            f"could not certify {dps} digits of b or db/dθ at θ = {th} (a zero of b or db/dθ?) "
+            f"up to {prec // 2} bits"
+        )
+    return [(mpf_from_arb(v, dps), mpf_from_arb(dv, dps)) for v, dv in results]  # type: ignore[misc]
+
+
+def regular_solution(disk: Disk, theta: object, *, dps: int = 30) -> tuple[mpmath.mpf, mpmath.mpf]:
+    r"""The regular Frobenius solution b1 of (24) (b1 → 1 as θ → 0) and db1/dθ at θ.
+
+    Examples
+    --------
+    For small θ, b1 ≈ 1 + c1 t with t ≈ θ/2 and c1 = 2δ/3:
+
+    >>> toy = Disk.euler_toy()
+    >>> b, db = regular_solution(toy, "1e-8", dps=20)
+    >>> mpmath.nstr(db, 12)   # (1+t^2)/2 * (c1 + 2 c2 t + ...)
+    '0.0689655173...'
+    """
+    return evaluate(disk, [theta], 1, 0, dps=dps)[0]
+
+
+def log_solution(disk: Disk, theta: object, *, dps: int = 30) -> tuple[mpmath.mpf, mpmath.mpf]:
+    r"""The logarithmic solution b2 = C b1 ln t + t^-2 Σ d_n t^n (d_0 = 1, d_2 = 0) and db2/dθ.
+
+    Examples
+    --------
+    Near θ = 0, b2 ≈ t^-2 ≈ 4/θ²:
+
+    >>> b, db = log_solution(Disk.thin(), "1e-6", dps=15)
+    >>> mpmath.nstr(b * mpmath.mpf("1e-12") / 4, 10)
+    '1.0'
+    """
+    return evaluate(disk, [theta], 0, 1, dps=dps)[0]
