@@ -34,20 +34,31 @@ def _bits(dps: int) -> int:
     return int(math.ceil(dps * math.log2(10)))
 
 
-def _coefficient(value: object, name: str) -> arb:
-    """An exact ball for p or q (mpf exactly, anything else through an exact Fraction)."""
+def _coefficient(value: object, name: str) -> Fraction | mpmath.mpf:
+    """p or q read exactly: an mpf as the binary number it holds, anything else as a Fraction."""
+    if isinstance(value, mpmath.mpf):
+        if not mpmath.isfinite(value):
+            raise ParameterError(name, value, "a finite real number")
+        return value
+    return to_fraction(value, name)
+
+
+def _to_arb(value: Fraction | mpmath.mpf) -> arb:
+    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball
     if isinstance(value, mpmath.mpf):
         return arb_from_mpf(value)
-    if isinstance(value, arb):
-        return value
-    return arb_from_fraction(to_fraction(value, name))
+    return arb_from_fraction(value)
 
 
 def evaluate_balls(
-    exp: Expansions, thetas: list[mpmath.mpf], p: arb, q: arb
+    exp: Expansions,
+    thetas: list[mpmath.mpf],
+    p: Fraction | mpmath.mpf,
+    q: Fraction | mpmath.mpf,
 ) -> list[tuple[arb, arb]]:
     """Balls of b = p b1 + q b2 and db/dθ at each θ (an mpf taken as exact), at ``exp.prec``."""
     with working_precision(exp.prec):
+        p, q = _to_arb(p), _to_arb(q)
         ts = [(arb_from_mpf(th) / 2).tan() for th in thetas]
         regions = [exp.locate(float(t.mid())) for t in ts]
         cache: dict[int, tuple] = {}
