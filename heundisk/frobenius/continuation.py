@@ -14,6 +14,7 @@ covers rounding, truncation and the propagation through the connection.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -25,22 +26,36 @@ from ._arb import arb_from_fraction, working_precision
 from .recurrence import shifted_polynomials, taylor_series
 from .series import FrobeniusCentre, frobenius_centre
 
-__all__ = ["CENTRES", "Expansions", "expansions", "region_bounds"]
+__all__ = ["CENTRES", "Expansions", "design", "expansions", "region_bounds"]
 
-#: Ordinary expansion centres in t (dyadic, so exact in binary); the last is t = 1 (θ = π/2).
-CENTRES: tuple[Fraction, ...] = (
-    Fraction(51, 256),
-    Fraction(76, 256),
-    Fraction(114, 256),
-    Fraction(171, 256),
-    Fraction(1),
-)
 #: Points slightly above t = 1 (θ = π/2 rounded up) still belong to the last region.
 T_MAX = Fraction(1) + Fraction(1, 2**20)
 _SLACK = Fraction(1, 10**6)
 
 
-def region_bounds() -> list[tuple[Fraction, Fraction]]:
+def design(ratio: Fraction) -> tuple[Fraction, ...]:
+    """Ordinary centres for a target ratio η = |t - t_j|/t_j on each region.
+
+    Geometric from t = 1 down, t_{j-1} = t_j (1-η)/(1+η) rounded to a dyadic 1/4096 (exact in
+    binary), until the Frobenius series (ratio t) takes over.
+
+    Examples
+    --------
+    >>> [float(c) for c in design(Fraction(1, 5))]
+    [0.197509765625, 0.29638671875, 0.444580078125, 0.666748046875, 1.0]
+    """
+    cs = [Fraction(1)]
+    while cs[-1] * (1 - ratio) > ratio:
+        nxt = cs[-1] * (1 - ratio) / (1 + ratio)
+        cs.append(Fraction(round(nxt * 4096), 4096))
+    return tuple(reversed(cs))
+
+
+#: Ordinary expansion centres in t of the arbitrary-precision path; the last is t = 1 (θ = π/2).
+CENTRES: tuple[Fraction, ...] = design(Fraction(1, 5))
+
+
+def region_bounds(centres: tuple[Fraction, ...] = CENTRES) -> list[tuple[Fraction, Fraction]]:
     """The t-intervals [lo, hi] of the Frobenius region and of each centre's region.
 
     The boundary between the Frobenius region and centre c is c/(1+c) (equal ratios t/1 and
@@ -48,11 +63,11 @@ def region_bounds() -> list[tuple[Fraction, Fraction]]:
 
     Examples
     --------
-    >>> [float(hi) for lo, hi in region_bounds()][:2]
-    [0.16612377850162866, 0.23841059602649006]
+    >>> [round(float(hi), 4) for lo, hi in region_bounds()][:2]
+    [0.1649, 0.2371]
     """
-    cuts = [CENTRES[0] / (1 + CENTRES[0])]
-    for a, b in zip(CENTRES, CENTRES[1:], strict=False):
+    cuts = [centres[0] / (1 + centres[0])]
+    for a, b in zip(centres, centres[1:], strict=False):
         cuts.append(2 * a * b / (a + b))
     edges = [Fraction(0), *cuts, T_MAX]
     return list(zip(edges, edges[1:], strict=False))
@@ -98,21 +113,22 @@ class Expansions:
     prec: int
     frob: FrobeniusCentre
     centres: list[OrdinaryCentre]
-    cuts: list[Fraction]
+    cuts: list[float]
 
     def locate(self, t: float) -> int:
-        """Region index of t: 0 for the Frobenius series, j + 1 for centre j."""
-        for i, c in enumerate(self.cuts):
-            if t <= c:
-                return i
-        return len(self.cuts)
+        """Region index of t: 0 for the Frobenius series, j + 1 for centre j.
+
+        A point on the wrong side of a cut by a rounding error is still covered: the tail bounds
+        use the region widened by a relative slack of 1e-6.
+        """
+        return bisect.bisect_left(self.cuts, t)
 
 
-def _build(gamma: Fraction, delta: Fraction, prec: int) -> Expansions:
+def _build(gamma: Fraction, delta: Fraction, prec: int, centres_t: tuple[Fraction, ...]) -> Expansions:
     bits = prec + 10
     g = arb_from_fraction(gamma)
     d = arb_from_fraction(delta)
-    regions = region_bounds()
+    regions = region_bounds(centres_t)
     lo0, hi0 = regions[0]
     frob = frobenius_centre(g, d, arb_from_fraction(hi0 * (1 + _SLACK)), bits)
     one, zero = arb(1), arb(0)
@@ -123,7 +139,7 @@ def _build(gamma: Fraction, delta: Fraction, prec: int) -> Expansions:
 
     centres: list[OrdinaryCentre] = []
     prev_eval = frob_basis
-    for t0, (lo, hi) in zip(CENTRES, regions[1:], strict=False):
+    for t0, (lo, hi) in zip(centres_t, regions[1:], strict=False):
         t0b = arb_from_fraction(t0)
         h = max(t0 - lo, hi - t0) * (1 + _SLACK)
         eta = arb_from_fraction(h / t0)
@@ -165,12 +181,14 @@ def _build(gamma: Fraction, delta: Fraction, prec: int) -> Expansions:
                 out.append(_eval_with_tail(cf, x, *bounds.tail_bounds(K, oc.s, oc.N, etx, oc.t0b)))
             return tuple(out)
 
-    cuts = [hi for _, hi in regions[:-1]]
+    cuts = [float(hi) for _, hi in regions[:-1]]
     return Expansions(prec, frob, centres, cuts)
 
 
 @lru_cache(maxsize=16)
-def expansions(gamma: Fraction, delta: Fraction, prec: int) -> Expansions:
+def expansions(
+    gamma: Fraction, delta: Fraction, prec: int, centres: tuple[Fraction, ...] = CENTRES
+) -> Expansions:
     """The expansions for (γ, δ) at `prec` bits (cached; built under that precision)."""
     with working_precision(prec):
-        return _build(gamma, delta, prec)
+        return _build(gamma, delta, prec, centres)

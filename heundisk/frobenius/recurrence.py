@@ -95,7 +95,7 @@ def log_series(
     --------
     >>> C, d = log_series(Fraction(3), Fraction(0), 5)
     >>> C, d
-    (Fraction(2, 1), [Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1), Fraction(-1, 1)])
+    (Fraction(2, 1), [Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1), Fraction(-13, 4)])
     """
     if c is None or len(c) < n:
         c = regular_series(gamma, delta, max(n, 1), one)

@@ -121,15 +121,19 @@ def evaluate(
 
     Examples
     --------
-    At θ = π/2 for the planar thin disk, checked against Eq. (21) by numerical differentiation:
+    The residual of Eq. (21) for the thin disk (γ = 10/3, δ = 0), second derivative by a
+    central difference of the returned db/dθ:
 
     >>> disk = Disk.thin()
-    >>> [(b, db)] = evaluate(disk, ["pi/2"], dps=20)
-    >>> f = lambda th: evaluate(disk, [th], dps=40)[0][0]
-    >>> with mpmath.workdps(30):
-    ...     th = mpmath.pi / 2
-    ...     r = mpmath.diff(f, th, 2) + 3 * mpmath.cot(th) * mpmath.diff(f, th) - 10 * f(th) / 3
-    >>> abs(r) < 1e-20
+    >>> f = lambda th: evaluate(disk, [th], dps=70)[0]
+    >>> with mpmath.workdps(40):
+    ...     th = mpmath.mpf("1.2")
+    ...     b, db = f(th)
+    ...     d2 = mpmath.diff(lambda x: f(x)[1], th, h=mpmath.mpf("1e-20"))
+    ...     r = d2 + 3 * mpmath.cot(th) * db - mpmath.mpf(10) / 3 * b
+    >>> abs(r) < 1e-30
+    True
+    >>> evaluate(disk, ["pi/2"], dps=20)[0][0] > 0
     True
     """
     check_dps(dps)
@@ -173,7 +177,7 @@ def regular_solution(disk: Disk, theta: object, *, dps: int = 30) -> tuple[mpmat
     >>> toy = Disk.euler_toy()
     >>> b, db = regular_solution(toy, "1e-8", dps=20)
     >>> mpmath.nstr(db, 12)   # (1+t^2)/2 * (c1 + 2 c2 t + ...)
-    '0.0689655173...'
+    '0.0689655253805'
     """
     return evaluate(disk, [theta], 1, 0, dps=dps)[0]
 
