@@ -31,8 +31,11 @@ def arb_from_fraction(q: Fraction) -> arb:
 
 def arb_from_mpf(x: mpmath.mpf) -> arb:
     """The exact ball (radius 0) of the binary number `x`."""
-    man, exp = x.man_exp
-    return arb((int(man), int(exp)))
+    # mpf.man_exp drops the sign; the raw tuple keeps it
+    sign, man, exp, _bc = x._mpf_
+    if not man and exp:
+        raise ValueError("not a finite number")
+    return arb((-int(man) if sign else int(man), int(exp)))
 
 
 def mpf_from_arb(a: arb, dps: int) -> mpmath.mpf:
