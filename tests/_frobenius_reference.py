@@ -1,5 +1,7 @@
 """Independent references for the Frobenius tests: plain mpmath, no flint, no continuation."""
 
+from fractions import Fraction
+
 import mpmath
 
 
@@ -21,12 +23,17 @@ def direct_sum(disk, t, dps, p=1, q=0):
         n = 0
         while small < 30:
             # the recurrences written out again here, in mpmath
-            cn = mpmath.mpf(1) if n == 0 else (
-                2 * d * c[n - 1]
-                + ((4 * g - 2 * (n - 2) ** 2) * c[n - 2] if n >= 2 else 0)
-                - (2 * d * c[n - 3] if n >= 3 else 0)
-                - ((n - 4) * (n - 6) * c[n - 4] if n >= 4 else 0)
-            ) / (n * (n + 2))
+            cn = (
+                mpmath.mpf(1)
+                if n == 0
+                else (
+                    2 * d * c[n - 1]
+                    + ((4 * g - 2 * (n - 2) ** 2) * c[n - 2] if n >= 2 else 0)
+                    - (2 * d * c[n - 3] if n >= 3 else 0)
+                    - ((n - 4) * (n - 6) * c[n - 4] if n >= 4 else 0)
+                )
+                / (n * (n + 2))
+            )
             c.append(cn)
             if n == 0:
                 dn = mpmath.mpf(1)
@@ -59,7 +66,10 @@ def direct_sum(disk, t, dps, p=1, q=0):
             n += 1
         b2 = C * b1 * mpmath.log(t) + D / t**2
         b2t = C * b1t * mpmath.log(t) + C * b1 / t + Dt / t**2 - 2 * D / t**3
-        p, q = mpmath.mpf(p), mpmath.mpf(q)
+        p, q = (
+            mpmath.mpf(x.numerator) / x.denominator if isinstance(x, Fraction) else mpmath.mpf(x)
+            for x in (p, q)
+        )
         return p * b1 + q * b2, p * b1t + q * b2t
 
 

@@ -29,11 +29,12 @@ def reference_at_half_pi(disk, p, q):
 
 
 @pytest.mark.parametrize(
-    "disk, pq", [(Disk.euler_toy(), (1, 0)), (Disk.euler_toy(), (0, 1)), (Disk.thin(), ("0.7", "-0.3"))]
+    "disk, pq",
+    [(Disk.euler_toy(), (1, 0)), (Disk.euler_toy(), (0, 1)), (Disk.thin(), ("0.7", "-0.3"))],
 )
 def test_half_pi_against_summation_plus_ode(disk, pq):
     ref_b, ref_db = reference_at_half_pi(disk, *pq)
-    (b, db), = evaluate(disk, ["pi/2"], *pq, dps=DPS)
+    ((b, db),) = evaluate(disk, ["pi/2"], *pq, dps=DPS)
     tol = mpmath.mpf(10) ** (-DPS + 1)
     assert abs(b - ref_b) <= tol * abs(ref_b)
     assert abs(db - ref_db) <= tol * abs(ref_db)

@@ -11,7 +11,11 @@ from heundisk.frobenius import log_coefficient, log_coefficients_exact
 fracs = st.fractions(min_value=Fraction(1, 1000), max_value=10, max_denominator=1000)
 
 
-@given(fracs, st.fractions(min_value=Fraction(1, 1000), max_value=1), st.fractions(0, 5, max_denominator=1000))
+@given(
+    fracs,
+    st.fractions(min_value=Fraction(1, 1000), max_value=1),
+    st.fractions(0, 5, max_denominator=1000),
+)
 def test_closed_form_and_positive(alpha, ratio, e):
     disk = Disk(alpha, 2 * alpha * ratio, e)  # 0 < beta <= 2 alpha
     C = log_coefficient(disk)

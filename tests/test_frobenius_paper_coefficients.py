@@ -57,7 +57,10 @@ def test_printed_b2_terms_match_recurrence_with_normalisation_mapped():
 def test_printed_c2_is_the_free_multiple_of_b1():
     # with c2 != 0 the printed b2 differs from ours by c2 * b1, term by term
     c2 = sp.Symbol("c2")
-    diff = [sp.simplify(a - b) for a, b in zip(printed_b2_terms(2 * K, c2), printed_b2_terms(2 * K, 0), strict=True)]
+    diff = [
+        sp.simplify(a - b)
+        for a, b in zip(printed_b2_terms(2 * K, c2), printed_b2_terms(2 * K, 0), strict=True)
+    ]
     assert diff[:2] == [0, 0]
     assert all(sp.simplify(x - c2 * y) == 0 for x, y in zip(diff[2:], PRINTED_B1, strict=False))
 
@@ -75,7 +78,9 @@ def test_truncated_series_satisfy_24_symbolically():
     r2 = sp.expand(r2.subs(sp.log(u), 0))  # the log terms cancel with L[b1] = O(u^(n-1))
     assert all(sp.simplify(r2.coeff(u, k)) == 0 for k in range(-3, n - 3))
     # and the check has teeth: a wrong C leaves a nonzero u^-1 coefficient
-    wrong = sp.expand(heun24((C + 1) * b1 * sp.log(u) + sum(dk * u ** (k - 2) for k, dk in enumerate(dd))))
+    wrong = sp.expand(
+        heun24((C + 1) * b1 * sp.log(u) + sum(dk * u ** (k - 2) for k, dk in enumerate(dd)))
+    )
     assert sp.simplify(wrong.subs(sp.log(u), 0).coeff(u, -1)) != 0
 
 

@@ -153,11 +153,7 @@ def log_exponent_ok(gamma: arb, delta: arb, C: arb, K1: arb, K2: arb, s: int, N:
     with working_precision(_BOUND_PREC):
         mu = 2 * (gamma * gamma + delta * delta).sqrt()
         n = N + 1
-        lhs = (
-            _frobenius_lhs(mu, s, n)
-            + arb(8) / (n + 1) ** 2
-            + 6 * abs(C) * K1 / (K2 * (n + 1))
-        )
+        lhs = _frobenius_lhs(mu, s, n) + arb(8) / (n + 1) ** 2 + 6 * abs(C) * K1 / (K2 * (n + 1))
         return bool(lhs <= 1 - arb(4 * n + 1) / (n + 1) ** 2)
 
 

@@ -124,7 +124,9 @@ class Expansions:
         return bisect.bisect_left(self.cuts, t)
 
 
-def _build(gamma: Fraction, delta: Fraction, prec: int, centres_t: tuple[Fraction, ...]) -> Expansions:
+def _build(
+    gamma: Fraction, delta: Fraction, prec: int, centres_t: tuple[Fraction, ...]
+) -> Expansions:
     bits = prec + 10
     g = arb_from_fraction(gamma)
     d = arb_from_fraction(delta)

@@ -36,9 +36,9 @@ def _truncation(K, s: int, N: int, eta, R) -> int:
     two = 2.0**-_BITS
     for n in range(4, N + 1):
         tv, td = bounds.tail_bounds(K, s, n, eta, R)
-        if float(tv.abs_upper()) <= two * float(K) and float(td.abs_upper()) * float(R) <= two * float(
-            K
-        ):
+        if float(tv.abs_upper()) <= two * float(K) and float(td.abs_upper()) * float(
+            R
+        ) <= two * float(K):
             return n
     return N
 
@@ -145,7 +145,9 @@ def evaluate_float64(
                 inv = 1.0 / tt
                 w = pf + qf * tab["C"] * np.log(tt)
                 out_b[s0:s1] = w * v1 + qf * inv * inv * vD
-                out_d[s0:s1] = w * d1 + qf * tab["C"] * v1 * inv + qf * inv * inv * (dD - 2 * inv * vD)
+                out_d[s0:s1] = (
+                    w * d1 + qf * tab["C"] * v1 * inv + qf * inv * inv * (dD - 2 * inv * vD)
+                )
             else:
                 t0, a = tab["regions"][r - 1]
                 v, dv = _horner2(a, tt - t0)

@@ -79,8 +79,16 @@ def frobenius_centre(gamma: arb, delta: arb, eta: arb, bits: int) -> FrobeniusCe
                 s += 1
                 K1 = bounds.majorant_constant(c, one, s)
             fc = FrobeniusCentre(
-                C, arb_poly(c), arb_poly(d), arb_poly(c).derivative(), arb_poly(d).derivative(),
-                N, s, K1, K2, eta,
+                C,
+                arb_poly(c),
+                arb_poly(d),
+                arb_poly(c).derivative(),
+                arb_poly(d).derivative(),
+                N,
+                s,
+                K1,
+                K2,
+                eta,
             )
             tv1, _, tvD, _ = fc.tails()
             # accept when both tails are below 2^-bits relative to the leading coefficients

@@ -80,6 +80,29 @@ def evaluate_balls(
         return out
 
 
+def _parse_thetas(values: list[object], prec: int) -> list[mpmath.mpf]:
+    """θ values as mpf at about `prec` bits; mpf inputs are kept exactly."""
+    pdps = int(prec / math.log2(10)) + 10
+    out = []
+    half_pi = None
+    for v in values:
+        if isinstance(v, mpmath.mpf) and mpmath.isfinite(v):
+            # fast path for tables: the check of parse_theta, without re-rounding the input
+            if half_pi is None:
+                with mpmath.workdps(pdps + 10):
+                    half_pi = mpmath.pi / 2
+            if 0 < v <= half_pi:
+                out.append(v)
+                continue
+            # an mpf of π/2 rounded up at its own precision is still π/2 to the caller
+            with mpmath.workprec(max(v._mpf_[3], 53)):
+                if 0 < v <= +mpmath.pi / 2:
+                    out.append(v)
+                    continue
+        out.append(parse_theta(v, pdps))
+    return out
+
+
 def _ok(ball: arb, need: int) -> bool:
     return ball.rel_accuracy_bits() >= need
 
@@ -139,30 +162,37 @@ def evaluate(
     check_dps(dps)
     gamma, delta = _resolve(disk)
     need = _bits(dps) + _CHECK_BITS
-    prec = _bits(dps) + _GUARD_BITS
-    parse_dps = dps + 20
-    ths = [parse_theta(th, parse_dps) for th in thetas]
+    prec = (_bits(dps) + _GUARD_BITS + 63) // 64 * 64
+    raw = list(thetas)
     pb, qb = _coefficient(p, "p"), _coefficient(q, "q")
-    results: list[tuple[arb, arb] | None] = [None] * len(ths)
-    todo = list(range(len(ths)))
+    results: list[tuple[arb, arb] | None] = [None] * len(raw)
+    todo = list(range(len(raw)))
+    ths: list[mpmath.mpf] = []
     for _attempt in range(_MAX_RETRIES + 1):
+        # θ is read at the working precision of this attempt, so that a decimal string such as
+        # "0.8" is as exact as the rest of the computation
+        ths = _parse_thetas([raw[i] for i in todo], prec)
         exp = expansions(gamma, delta, prec)
-        balls = evaluate_balls(exp, [ths[i] for i in todo], pb, qb)
+        balls = evaluate_balls(exp, ths, pb, qb)
         left = []
+        worst = 0
         for i, (v, dv) in zip(todo, balls, strict=True):
             if _ok(v, need) and _ok(dv, need):
                 results[i] = (v, dv)
             else:
                 left.append(i)
+                worst = max(worst, need - min(v.rel_accuracy_bits(), dv.rel_accuracy_bits()))
         todo = left
         if not todo:
             break
-        prec = 2 * prec
+        # raise by the bits that were missing (a near-zero of b costs what it cancels), rounded
+        # to 64 so that the cached expansions are shared between calls
+        prec = (prec + min(max(worst, 0), 4 * prec) + 32 + 63) // 64 * 64
     if todo:
-        th = mpmath.nstr(ths[todo[0]], 20)
+        th = mpmath.nstr(ths[0], 20)
         raise PrecisionLossError(
             f"could not certify {dps} digits of b or db/dθ at θ = {th} (a zero of b or db/dθ?) "
-            f"up to {prec // 2} bits"
+            f"up to {prec} bits"
         )
     return [(mpf_from_arb(v, dps), mpf_from_arb(dv, dps)) for v, dv in results]  # type: ignore[misc]
 
