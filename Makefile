@@ -21,7 +21,7 @@ $(STAMP): pyproject.toml constraints.txt
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/heundisk disks
+	$(BIN)/heundisk table --disk euler-toy --theta 0.1:1.5:8,pi/2 --method all --dps 16
 
 # pytest exits 5 when it collects no test: that is a failure here, not a pass.
 define run_pytest

@@ -74,7 +74,7 @@ def test_a_method_off_in_the_20th_digit_is_caught(monkeypatch):
         return off
 
     monkeypatch.setattr(front, "_basis_method", skewed)
-    with pytest.raises(DisagreementError, match="agree to only 19 digits"):
+    with pytest.raises(DisagreementError, match="agree to only 20 digits"):
         check_methods(Disk.thin(), ["1.0"], dps=25, methods=("heun", "hypergeometric"))
 
 
