@@ -44,7 +44,6 @@ def test_three_methods_agree_to_45_digits_at_50(name, solution):
 
 def test_float64_paths_agree_to_1e_12():
     from heundisk.frobenius import evaluate_float64 as heun64
-
     from heundisk.integrate import evaluate_float64 as ode64
     from heundisk.solve import solve
 
