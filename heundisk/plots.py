@@ -89,7 +89,9 @@ def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 
     ref = tables[METHODS[0]]
     for m in METHODS[1:]:
         digits = [
-            agreeing_digits([tables[m].b[i], ref.b[i]], digits_dps + 5) for i in range(len(grid))
+            # uncapped: the values carry guard digits beyond dps, and the plot shows how many agree
+            agreeing_digits([tables[m].b[i], ref.b[i]], digits_dps + 40)
+            for i in range(len(grid))
         ]
         ax4.plot([float(t) for t in ref.theta], digits, "o-", label=f"{m} vs {METHODS[0]}")
     ax4.axhline(digits_dps, color="grey", lw=0.8, ls="--", label=f"requested dps = {digits_dps}")
@@ -99,6 +101,12 @@ def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     return fig
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def check_figure_path(path: str | os.PathLike[str]) -> str:
@@ -141,6 +149,7 @@ def save_figure(fig, path: str | os.PathLike[str]) -> None:
     try:
         with matplotlib.rc_context({"svg.hashsalt": "heundisk"}):
             fig.savefig(tmp, format=ext, metadata=metadata)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp's 0600 is for secrets, not for figures
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):

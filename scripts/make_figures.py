@@ -1,0 +1,13 @@
+"""Regenerate the figures the README shows (docs/*.png): `make figures`."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+DOCS = Path(__file__).resolve().parent.parent / "docs"
+
+subprocess.run(
+    [sys.executable, "-m", "heundisk", "plot", "planar", "--out", str(DOCS / "planar.png"),
+     "--points", "400", "--dps", "30"],
+    check=True,
+)
