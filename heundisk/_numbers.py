@@ -185,6 +185,13 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
     --------
     >>> mpmath.nstr(parse_theta("pi/6", 30), 30)
     '0.523598775598298873077107230547'
+
+    A number just above π/2 by less than its own rounding unit is π/2 (π/2 rounded up):
+
+    >>> with mpmath.workdps(40):
+    ...     up = mpmath.mpf(mpmath.pi / 2) + mpmath.mpf(10) ** -40
+    >>> parse_theta(up, 60) == parse_theta("pi/2", 60)
+    True
     >>> parse_theta("2.0", 15)
     Traceback (most recent call last):
     ...
@@ -205,6 +212,20 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
             theta = mpmath.mpf(q.numerator) / q.denominator
         if not mpmath.isfinite(theta):
             raise ParameterError(name, value, "a finite real number")
-        if not 0 < theta <= mpmath.pi / 2:
+        half_pi = mpmath.pi / 2
+        rounded = isinstance(value, mpmath.mpf | float)
+        if theta > half_pi and rounded and _within_ulp(value, half_pi):
+            # π/2 rounded up at the precision it was made with: it means π/2
+            theta = half_pi
+        if not 0 < theta <= half_pi:
             raise ParameterError(name, value, _ALLOWED_THETA)
         return theta
+
+
+def _within_ulp(value: mpmath.mpf | float, target: mpmath.mpf) -> bool:
+    """True if `value` is within one unit in its last place (at >= 53 bits) of `target`."""
+    x = mpmath.mpf(value)
+    _, _, exp, bc = x._mpf_
+    bits = max(int(bc), 53)
+    ulp = mpmath.ldexp(1, int(exp) + int(bc) - bits)
+    return abs(x - target) <= ulp

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import mpmath
-
 from ._numbers import check_dps, parse_theta
 from .errors import ParameterError
 
@@ -12,8 +10,8 @@ __all__ = ["parse_grid"]
 _MAX_POINTS = 1_000_000
 
 
-def parse_grid(text: str, dps: int, name: str = "--theta") -> list[mpmath.mpf]:
-    """Read a comma-separated list of tilts and ranges into mpf values at `dps` digits.
+def parse_grid(text: str, dps: int, name: str = "--theta") -> list[str]:
+    """Read a comma-separated list of tilts and ranges, checked at `dps` digits.
 
     Parameters
     ----------
@@ -28,8 +26,10 @@ def parse_grid(text: str, dps: int, name: str = "--theta") -> list[mpmath.mpf]:
 
     Returns
     -------
-    list of mpmath.mpf
-        The points, in the order given.
+    list of str
+        The points, in the order given, as exact expressions (``"0.1"``, ``"pi/2"``,
+        ``"(0.1)+3*((pi/2)-(0.1))/14"``): every solver reads them at its own precision, so a
+        range's end point π/2 is π/2 exactly at any precision.
 
     Raises
     ------
@@ -38,8 +38,8 @@ def parse_grid(text: str, dps: int, name: str = "--theta") -> list[mpmath.mpf]:
 
     Examples
     --------
-    >>> [mpmath.nstr(x, 4) for x in parse_grid("0.1:0.5:3,pi/2", 20)]
-    ['0.1', '0.3', '0.5', '1.571']
+    >>> parse_grid("0.1:0.5:3,pi/2", 20)
+    ['0.1', '(0.1)+1*((0.5)-(0.1))/2', '0.5', 'pi/2']
     >>> parse_grid("0.1:0.5", 20)
     Traceback (most recent call last):
     ...
@@ -48,14 +48,15 @@ def parse_grid(text: str, dps: int, name: str = "--theta") -> list[mpmath.mpf]:
     check_dps(dps)
     if not isinstance(text, str) or not text.strip():
         raise ParameterError(name, repr(text), "a non-empty list of values or START:STOP:N ranges")
-    points: list[mpmath.mpf] = []
+    points: list[str] = []
     for item in text.split(","):
         item = item.strip()
         if not item:
             raise ParameterError(name, repr(text), "comma-separated items, none empty")
         parts = item.split(":")
         if len(parts) == 1:
-            points.append(parse_theta(item, dps, name))
+            parse_theta(item, dps, name)
+            points.append(item)
             continue
         if len(parts) != 3:
             raise ParameterError(name, repr(item), "a value or a range START:STOP:N")
@@ -69,11 +70,11 @@ def parse_grid(text: str, dps: int, name: str = "--theta") -> list[mpmath.mpf]:
             raise ParameterError(name, repr(item), "START:STOP:N with N an integer >= 2")
         if len(points) + count > _MAX_POINTS:
             raise ParameterError(name, repr(item), f"at most {_MAX_POINTS} points in all")
-        with mpmath.workdps(dps):
-            if count == 1:
-                points.append(start)
-            else:
-                step = (stop - start) / (count - 1)
-                points.extend(start + k * step for k in range(count - 1))
-                points.append(stop)  # the end exactly, not start + (N-1)*step
+        a, b = parts[0].strip(), parts[1].strip()
+        if count == 1:
+            points.append(a)
+        else:
+            points.append(a)
+            points.extend(f"({a})+{k}*(({b})-({a}))/{count - 1}" for k in range(1, count - 1))
+            points.append(b)  # the end exactly, not start + (N-1)*step
     return points

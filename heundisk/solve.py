@@ -120,12 +120,16 @@ def _basis_method(name: str) -> Callable:
 
 def _evaluate(
     disk: Disk,
-    thetas: list[mpmath.mpf],
+    thetas: Sequence[object],
     solution: str | InitialState,
     method: str,
     work: int,
 ) -> tuple[list, list]:
-    """b and db/dθ at every tilt, correct to `work` digits (the methods certify them)."""
+    """b and db/dθ at every tilt, correct to `work` digits (the methods certify them).
+
+    The tilts go to the methods as given (strings stay strings), so that each reads them at its
+    own working precision: π/2 rounded at our precision may exceed π/2 at theirs.
+    """
     _, db_of = _relation(disk)
     if method == "ode":
         from . import integrate
@@ -204,7 +208,7 @@ def solve(
         work = dps + guard
         grid = [parse_theta(t, work) for t in thetas]
         with mpmath.workdps(work):
-            b, db = _evaluate(disk, grid, solution, method, work)
+            b, db = _evaluate(disk, list(thetas), solution, method, work)
             v0, lost = _spin(disk, grid, b, db)
         if lost <= guard - 3:
             # kept at the working precision: rows() rounds once for printing, and comparisons

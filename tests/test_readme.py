@@ -1,0 +1,54 @@
+"""Every command the README shows is run here, and its output compared with the README's.
+
+Console blocks list commands after ``$ ``, each followed by its exact output. The quickstart's
+``make demo`` / ``make test`` are what CI runs (``.ci/run``); here the demo's recipe is checked to
+be the table the README shows.
+"""
+
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+README = (ROOT / "README.md").read_text()
+
+
+def console_examples():
+    examples = []
+    for block in re.findall(r"```console\n(.*?)```", README, flags=re.S):
+        current = None
+        for line in block.splitlines():
+            if line.startswith("$ "):
+                current = [line[2:], []]
+                examples.append(current)
+            elif current is not None:
+                current[1].append(line)
+    return [(cmd, "\n".join(out)) for cmd, out in examples]
+
+
+EXAMPLES = console_examples()
+
+
+def test_readme_has_examples():
+    assert len(EXAMPLES) >= 4
+
+
+@pytest.mark.parametrize(("command", "expected"), EXAMPLES, ids=[c for c, _ in EXAMPLES])
+def test_readme_command_prints_what_the_readme_says(command, expected):
+    argv = shlex.split(command)
+    assert argv[0] == "heundisk"
+    proc = subprocess.run(
+        [sys.executable, "-m", "heundisk", *argv[1:]], capture_output=True, text=True, cwd=ROOT
+    )
+    shown = proc.stdout + proc.stderr
+    assert shown.rstrip("\n") == expected.rstrip("\n")
+
+
+def test_make_demo_runs_the_table_the_readme_shows():
+    makefile = (ROOT / "Makefile").read_text()
+    recipe = re.search(r"^demo:.*\n\t\$\(BIN\)/(heundisk .*)$", makefile, flags=re.M).group(1)
+    assert any(cmd == recipe for cmd, _ in EXAMPLES)
