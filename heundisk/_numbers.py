@@ -189,9 +189,10 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
     A number just above π/2 by less than its own rounding unit is π/2 (π/2 rounded up):
 
     >>> with mpmath.workdps(40):
-    ...     up = mpmath.mpf(mpmath.pi / 2) + mpmath.mpf(10) ** -40
-    >>> parse_theta(up, 60) == parse_theta("pi/2", 60)
-    True
+    ...     below = +mpmath.pi / 2  # π/2 rounded down at 40 digits
+    ...     up = below + mpmath.ldexp(1, below.exp)  # one unit more: above π/2
+    >>> up > mpmath.pi / 2, parse_theta(up, 60) == parse_theta("pi/2", 60)
+    (True, True)
     >>> parse_theta("2.0", 15)
     Traceback (most recent call last):
     ...
