@@ -9,6 +9,7 @@ from fractions import Fraction
 import flint
 import mpmath
 from flint import arb, fmpq
+from mpmath.libmp import dps_to_prec, from_man_exp, round_nearest
 
 __all__ = ["arb_from_fraction", "arb_from_mpf", "mpf_from_arb", "working_precision"]
 
@@ -39,7 +40,13 @@ def arb_from_mpf(x: mpmath.mpf) -> arb:
 
 
 def mpf_from_arb(a: arb, dps: int) -> mpmath.mpf:
-    """The midpoint of `a` rounded once to `dps` digits."""
+    """The midpoint of `a` rounded once (to nearest) to `dps` digits.
+
+    Examples
+    --------
+    >>> mpf_from_arb(arb(1) / 4, 10)
+    mpf('0.25')
+    """
     man, exp = a.mid().man_exp()
-    with mpmath.workdps(dps):
-        return +mpmath.mpf((int(man), int(exp)))
+    raw = from_man_exp(int(man), int(exp), dps_to_prec(dps), round_nearest)
+    return mpmath.mp.make_mpf(raw)

@@ -103,7 +103,7 @@ def evaluate_float64(
     >>> b, db = evaluate_float64(Disk.thin(), np.array([1e-8, np.pi / 6, np.pi / 2]))
     >>> from heundisk.frobenius import regular_solution
     >>> ref = regular_solution(Disk.thin(), "pi/6", dps=20)[0]
-    >>> abs(b[1] / float(ref) - 1) < 1e-15
+    >>> bool(abs(b[1] / float(ref) - 1) < 1e-15)
     True
     """
     if not isinstance(disk, Disk):

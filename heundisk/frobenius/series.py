@@ -42,17 +42,24 @@ class FrobeniusCentre:
         tvD, tdD = bounds.tail_bounds(self.K2, self.s, self.N, e, one)
         return tv1, td1, tvD, tdD
 
+    @staticmethod
+    def error_balls(tails: tuple[arb, ...]) -> tuple[arb, ...]:
+        """[-r, r] balls of the tail bounds, to add to the truncated sums."""
+        if len(tails) == 8:  # already converted
+            return tails[4:]
+        return tuple(arb(0, r) for r in tails)
+
     def evaluate(
         self, t: arb, p: arb, q: arb, tails: tuple[arb, arb, arb, arb] | None = None
     ) -> tuple[arb, arb]:
         """b = p b1 + q b2 and db/dt at 0 < t <= eta, tails included in the radius."""
-        tv1, td1, tvD, tdD = self.tails() if tails is None else tails
-        b1 = self.c(t) + arb(0, tv1)
-        b1t = self.dc(t) + arb(0, td1)
+        e1, e1t, eD, eDt = self.error_balls(self.tails() if tails is None else tails)
+        b1 = self.c(t) + e1
+        b1t = self.dc(t) + e1t
         if q == 0:
             return p * b1, p * b1t
-        D = self.d(t) + arb(0, tvD)
-        Dt = self.dd(t) + arb(0, tdD)
+        D = self.d(t) + eD
+        Dt = self.dd(t) + eDt
         lt = t.log()
         inv = 1 / t
         inv2 = inv * inv

@@ -21,11 +21,11 @@ from .._numbers import check_dps, parse_theta, to_fraction
 from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
 from ._arb import arb_from_fraction, arb_from_mpf, mpf_from_arb, working_precision
-from .continuation import Expansions, expansions
+from .continuation import Expansions, centres_for, expansions
 
 __all__ = ["evaluate", "evaluate_balls", "log_solution", "regular_solution"]
 
-_GUARD_BITS = 24
+_GUARD_BITS = 24  # plus dps/16: room for moderate cancellation near zeros of b without a retry
 _CHECK_BITS = 6
 _MAX_RETRIES = 4
 
@@ -66,16 +66,18 @@ def evaluate_balls(
         for t, r in zip(ts, regions, strict=True):
             if r not in cache:
                 if r == 0:
-                    cache[r] = exp.frob.tails()
+                    tails = exp.frob.tails()
+                    cache[r] = (*tails, *exp.frob.error_balls(tails))
                 else:
-                    cache[r] = exp.centres[r - 1].combined(p, q)
+                    P, dP, tv, td = exp.centres[r - 1].combined(p, q)
+                    cache[r] = (P, dP, arb(0, tv), arb(0, td))
             if r == 0:
                 val, der = exp.frob.evaluate(t, p, q, cache[r])
             else:
-                P, dP, tv, td = cache[r]
+                P, dP, ev, ed = cache[r]
                 x = t - exp.centres[r - 1].t0b
-                val = P(x) + arb(0, tv)
-                der = dP(x) + arb(0, td)
+                val = P(x) + ev
+                der = dP(x) + ed
             out.append((val, der * (1 + t * t) / 2))
         return out
 
@@ -162,7 +164,7 @@ def evaluate(
     check_dps(dps)
     gamma, delta = _resolve(disk)
     need = _bits(dps) + _CHECK_BITS
-    prec = (_bits(dps) + _GUARD_BITS + 63) // 64 * 64
+    prec = (_bits(dps) + _GUARD_BITS + dps // 16 + 31) // 32 * 32
     raw = list(thetas)
     pb, qb = _coefficient(p, "p"), _coefficient(q, "q")
     results: list[tuple[arb, arb] | None] = [None] * len(raw)
@@ -172,7 +174,7 @@ def evaluate(
         # θ is read at the working precision of this attempt, so that a decimal string such as
         # "0.8" is as exact as the rest of the computation
         ths = _parse_thetas([raw[i] for i in todo], prec)
-        exp = expansions(gamma, delta, prec)
+        exp = expansions(gamma, delta, prec, centres_for(prec))
         balls = evaluate_balls(exp, ths, pb, qb)
         left = []
         worst = 0
@@ -186,8 +188,8 @@ def evaluate(
         if not todo:
             break
         # raise by the bits that were missing (a near-zero of b costs what it cancels), rounded
-        # to 64 so that the cached expansions are shared between calls
-        prec = (prec + min(max(worst, 0), 4 * prec) + 32 + 63) // 64 * 64
+        # to 32 so that the cached expansions are shared between calls
+        prec = (prec + min(max(worst, 0), 4 * prec) + 32 + 31) // 32 * 32
     if todo:
         th = mpmath.nstr(ths[0], 20)
         raise PrecisionLossError(
