@@ -87,8 +87,9 @@ def float64_row(disk, p, q):
     rd = np.array([float(r[1]) for r in ref])
     r1 = evaluate(disk, mths, 1, 0, dps=20)
     r2 = evaluate(disk, mths, 0, 1, dps=20)
-    sb = np.array([abs(p * float(a[0])) + abs(q * float(c[0])) for a, c in zip(r1, r2)])
-    sd = np.array([abs(p * float(a[1])) + abs(q * float(c[1])) for a, c in zip(r1, r2)])
+    pairs = list(zip(r1, r2, strict=True))
+    sb = np.array([abs(p * float(a[0])) + abs(q * float(c[0])) for a, c in pairs])
+    sd = np.array([abs(p * float(a[1])) + abs(q * float(c[1])) for a, c in pairs])
     rel = max(np.max(np.abs(b[idx] - rb) / sb), np.max(np.abs(db[idx] - rd) / sd))
     pointwise = np.max(np.abs(b[idx] - rb) / np.abs(rb))
     return el, rel, pointwise

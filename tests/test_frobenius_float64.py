@@ -1,7 +1,7 @@
 """The float64 table path against the ball path at 25 digits on the same double θ."""
 
-import numpy as np
 import mpmath
+import numpy as np
 import pytest
 
 from heundisk import Disk, ParameterError
@@ -23,8 +23,10 @@ def test_float64_matches_mp_path(disk, pq):
     mths = [mpmath.mpf(float(x)) for x in th]
     r1 = evaluate(disk, mths, 1, 0, dps=20)
     r2 = evaluate(disk, mths, 0, 1, dps=20)
-    sb = np.array([abs(pq[0] * float(a[0])) + abs(pq[1] * float(c[0])) for a, c in zip(r1, r2)])
-    sd = np.array([abs(pq[0] * float(a[1])) + abs(pq[1] * float(c[1])) for a, c in zip(r1, r2)])
+    p, q = pq
+    pairs = list(zip(r1, r2, strict=True))
+    sb = np.array([abs(p * float(a[0])) + abs(q * float(c[0])) for a, c in pairs])
+    sd = np.array([abs(p * float(a[1])) + abs(q * float(c[1])) for a, c in pairs])
     assert np.max(np.abs(b - rb) / sb) <= 1e-15
     assert np.max(np.abs(db - rd) / sd) <= 1e-15
     if pq[1] == 0:  # b1 > 0 has no zero: plain relative error
@@ -34,7 +36,7 @@ def test_float64_matches_mp_path(disk, pq):
 def test_float64_shape_order_and_bad_input():
     disk = Disk.euler_toy()
     th = np.array([[1.5, 0.01], [0.3, np.pi / 2]])
-    b, db = evaluate_float64(disk, th)
+    b, _ = evaluate_float64(disk, th)
     b2, _ = evaluate_float64(disk, th.ravel()[::-1].copy())
     assert b.shape == (2, 2) and np.array_equal(b.ravel()[::-1], b2)
     for bad in ([0.0], [2.0], [np.nan]):

@@ -20,7 +20,7 @@ def test_closed_form_and_positive(alpha, ratio, e):
     disk = Disk(alpha, 2 * alpha * ratio, e)  # 0 < beta <= 2 alpha
     C = log_coefficient(disk)
     a, b = disk.alpha, disk.beta
-    assert C == 32 * a * b * (b + 1) / disk.D**2
+    assert 32 * a * b * (b + 1) / disk.D**2 == C
     assert C > 0
 
 

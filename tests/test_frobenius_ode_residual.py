@@ -3,11 +3,10 @@ numerically (central differences at higher precision), so independent of the ser
 
 import mpmath
 import pytest
+from _frobenius_reference import mp_const
 
 from heundisk import Disk
 from heundisk.frobenius import evaluate
-
-from _frobenius_reference import mp_const
 
 CASES = [(1, 0), (0, 1), ("0.7", "-0.3")]
 THETAS = ["0.05", "0.3", "pi/6", "1.2", "1.5"]

@@ -16,7 +16,8 @@ from heundisk.frobenius.recurrence import log_series, regular_series
 g, d, u = sp.symbols("gamma delta u")
 K = g - 2 - d**2
 
-# the paper, erratum section: b1 = a0 (1 + 2/3 δ u + (γ/2 + δ²/6) u² + (−2/9 δ + 11/45 γδ + δ³/45) u³)
+# the paper, erratum section:
+# b1 = a0 (1 + 2/3 δ u + (γ/2 + δ²/6) u² + (−2/9 δ + 11/45 γδ + δ³/45) u³)
 PRINTED_B1 = [1, 2 * d / 3, g / 2 + d**2 / 6, -2 * d / 9 + sp.Rational(11, 45) * g * d + d**3 / 45]
 
 

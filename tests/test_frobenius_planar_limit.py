@@ -4,10 +4,10 @@ are even in t (odd coefficients vanish), and a thin cylinder tends to the planar
 from fractions import Fraction
 
 import mpmath
+from _frobenius_reference import direct_sum
 
 from heundisk import Disk
 from heundisk.frobenius import evaluate, log_coefficients_exact, regular_coefficients_exact
-from _frobenius_reference import direct_sum
 
 
 def test_odd_coefficients_vanish_exactly():

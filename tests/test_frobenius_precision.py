@@ -43,7 +43,7 @@ def test_dps1000_pi_6_against_direct_summation():
 
 
 def test_returned_precision_is_the_requested_one():
-    ((b, db),) = evaluate(Disk.thin(), ["0.5"], dps=200)
+    ((b, _),) = evaluate(Disk.thin(), ["0.5"], dps=200)
     assert b.context.prec >= 0  # an mpf
     with mpmath.workdps(250):
         s = mpmath.nstr(b, 200)

@@ -183,8 +183,10 @@ def tail_bounds(K: arb, s: int, N: int, eta: arb, R: arb) -> tuple[arb, arb]:
 
 
 def terms_for(bits: int, eta: float, s_guess: float) -> int:
-    """A number of terms N with (N+2)^s eta^(N+1) below 2^-bits (a starting guess; the bound
-    proper is checked afterwards by :func:`tail_bounds`)."""
+    """A number of terms N with (N+2)^s eta^(N+1) below 2^-bits.
+
+    A starting guess only: the bound proper is checked afterwards by :func:`tail_bounds`.
+    """
     L = -math.log(eta)
     N = int(bits * math.log(2) / L) + 4
     for _ in range(6):

@@ -15,6 +15,7 @@ covers rounding, truncation and the propagation through the connection.
 from __future__ import annotations
 
 import bisect
+import itertools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -78,10 +79,10 @@ def region_bounds(centres: tuple[Fraction, ...] = CENTRES) -> list[tuple[Fractio
     [0.1649, 0.2371]
     """
     cuts = [centres[0] / (1 + centres[0])]
-    for a, b in zip(centres, centres[1:], strict=False):
+    for a, b in itertools.pairwise(centres):
         cuts.append(2 * a * b / (a + b))
     edges = [Fraction(0), *cuts, T_MAX]
-    return list(zip(edges, edges[1:], strict=False))
+    return list(itertools.pairwise(edges))
 
 
 class TaperedPoly:
@@ -180,7 +181,7 @@ def _build(
     g = arb_from_fraction(gamma)
     d = arb_from_fraction(delta)
     regions = region_bounds(centres_t)
-    lo0, hi0 = regions[0]
+    _, hi0 = regions[0]
     frob = frobenius_centre(g, d, arb_from_fraction(hi0 * (1 + _SLACK)), bits)
     one, zero = arb(1), arb(0)
 

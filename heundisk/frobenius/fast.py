@@ -82,7 +82,7 @@ def _horner2(a: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def evaluate_float64(
     disk: Disk, thetas: np.ndarray, p: float = 1.0, q: float = 0.0
 ) -> tuple[np.ndarray, np.ndarray]:
-    r"""b = p·b1 + q·b2 and db/dθ in float64 at an array of θ in (0, π/2].
+    r"""B = p·b1 + q·b2 and db/dθ in float64 at an array of θ in (0, π/2].
 
     Parameters
     ----------
@@ -121,10 +121,9 @@ def evaluate_float64(
     reg = np.searchsorted(tab["cuts"], t, side="left")
     b = np.empty_like(t)
     bt = np.empty_like(t)
-    if reg.size > 1 and np.any(reg[1:] < reg[:-1]):
-        order = np.argsort(reg, kind="stable")
-    else:
-        order = None
+    # tables are usually sorted in θ, hence in region: sort only when they are not
+    unsorted = reg.size > 1 and bool(np.any(reg[1:] < reg[:-1]))
+    order = np.argsort(reg, kind="stable") if unsorted else None
     rs = reg if order is None else reg[order]
     ts = t if order is None else t[order]
     edges = np.searchsorted(rs, np.arange(len(tab["regions"]) + 2), side="left")

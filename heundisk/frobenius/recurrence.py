@@ -1,4 +1,4 @@
-r"""Coefficient recurrences of the Heun form (24), at the singular point t = 0 and at ordinary points.
+r"""Coefficient recurrences of the Heun form (24): at the singular point t = 0, at ordinary points.
 
 With :math:`t = \tan(\theta/2)`, Eq. (21) becomes (24),
 
@@ -94,8 +94,8 @@ def log_series(
     Examples
     --------
     >>> C, d = log_series(Fraction(3), Fraction(0), 5)
-    >>> C, d
-    (Fraction(2, 1), [Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1), Fraction(-13, 4)])
+    >>> C, d[1:3], d[4]
+    (Fraction(2, 1), [Fraction(0, 1), Fraction(0, 1)], Fraction(-13, 4))
     """
     if c is None or len(c) < n:
         c = regular_series(gamma, delta, max(n, 1), one)
@@ -153,8 +153,9 @@ def shifted_polynomials(gamma: Num, delta: Num, t0: Num) -> tuple[list[Num], ...
 def taylor_series(
     gamma: Num, delta: Num, t0: Num, a0: Num, a1: Num, n: int, polys: tuple | None = None
 ) -> list[Num]:
-    """Taylor coefficients a_0..a_{n-1} at the ordinary point t0 of the solution with b(t0) = a0,
-    b'(t0) = a1 (t0 > 0).
+    """Taylor coefficients a_0..a_{n-1} of the solution with b(t0) = a0, b'(t0) = a1.
+
+    At an ordinary point t0 > 0 of (24).
 
     Examples
     --------

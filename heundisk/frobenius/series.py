@@ -52,7 +52,7 @@ class FrobeniusCentre:
     def evaluate(
         self, t: arb, p: arb, q: arb, tails: tuple[arb, arb, arb, arb] | None = None
     ) -> tuple[arb, arb]:
-        """b = p b1 + q b2 and db/dt at 0 < t <= eta, tails included in the radius."""
+        """B = p b1 + q b2 and db/dt at 0 < t <= eta, tails included in the radius."""
         e1, e1t, eD, eDt = self.error_balls(self.tails() if tails is None else tails)
         b1 = self.c(t) + e1
         b1t = self.dc(t) + e1t

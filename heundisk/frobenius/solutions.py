@@ -31,11 +31,11 @@ _MAX_RETRIES = 4
 
 
 def _bits(dps: int) -> int:
-    return int(math.ceil(dps * math.log2(10)))
+    return math.ceil(dps * math.log2(10))
 
 
 def _coefficient(value: object, name: str) -> Fraction | mpmath.mpf:
-    """p or q read exactly: an mpf as the binary number it holds, anything else as a Fraction."""
+    """P or q read exactly: an mpf as the binary number it holds, anything else as a Fraction."""
     if isinstance(value, mpmath.mpf):
         if not mpmath.isfinite(value):
             raise ParameterError(name, value, "a finite real number")
@@ -118,7 +118,7 @@ def _resolve(disk: Disk) -> tuple[Fraction, Fraction]:
 def evaluate(
     disk: Disk, thetas: Iterable[object], p: object = 1, q: object = 0, *, dps: int = 30
 ) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
-    r"""b = p·b1 + q·b2 and db/dθ at many θ, every returned digit correct to `dps` digits.
+    r"""B = p·b1 + q·b2 and db/dθ at many θ, every returned digit correct to `dps` digits.
 
     The expansions are built once per (disk, precision) and cached; each θ costs a few
     polynomial evaluations in C (python-flint ``arb_poly``).
