@@ -24,7 +24,12 @@ from heundisk.frobenius.continuation import expansions
 
 N_TABLE = 1000
 N_FLOAT = 10**6
-HYP_SAMPLE = 20
+REPEAT = 3  # warm rows and float64: best of REPEAT (the machine is shared)
+
+
+def hyp_sample(dps: int) -> int:
+    """Points timed for hyp2f1 (it takes seconds per point at 1000 digits)."""
+    return 20 if dps <= 100 else 4 if dps <= 300 else 2
 
 
 def thetas_mp(n: int, dps: int) -> list[mpmath.mpf]:
@@ -41,9 +46,12 @@ def frobenius_cold(disk, thetas, p, q, dps):
 
 def frobenius_warm(disk, thetas, p, q, dps):
     evaluate(disk, thetas[:2], p, q, dps=dps)  # builds and caches the expansions
-    t = time.perf_counter()
-    evaluate(disk, thetas, p, q, dps=dps)
-    return time.perf_counter() - t
+    best = float("inf")
+    for _ in range(REPEAT):
+        t = time.perf_counter()
+        evaluate(disk, thetas, p, q, dps=dps)
+        best = min(best, time.perf_counter() - t)
+    return best
 
 
 def hyp2f1_pointwise(disk, thetas, p, q, dps):
@@ -54,8 +62,9 @@ def hyp2f1_pointwise(disk, thetas, p, q, dps):
         b1 = mpmath.mpf(3) / 4 + mpmath.sqrt(mpmath.mpf(9) / 16 - (g - 1j * d) / 4)
         a2 = mpmath.mpf(3) / 2 - a1
         A, B, C = a1 + b1, a1 + b1 - 2, 1 + a1 - a2
-        step = max(1, len(thetas) // HYP_SAMPLE)
-        sample = thetas[::step][:HYP_SAMPLE]
+        m = hyp_sample(dps)
+        step = max(1, len(thetas) // m)
+        sample = thetas[::step][:m]
         calls = 4 if q else 2
         t = time.perf_counter()
         for th in sample:
@@ -77,9 +86,11 @@ METHODS: dict[str, Callable] = {
 def float64_row(disk, p, q):
     th = np.linspace(0.0, np.pi / 2, N_FLOAT + 1)[1:]
     evaluate_float64(disk, th[:10], p, q)
-    t = time.perf_counter()
-    b, db = evaluate_float64(disk, th, p, q)
-    el = time.perf_counter() - t
+    el = float("inf")
+    for _ in range(REPEAT):
+        t = time.perf_counter()
+        b, db = evaluate_float64(disk, th, p, q)
+        el = min(el, time.perf_counter() - t)
     idx = np.linspace(0, N_FLOAT - 1, 300).astype(int)
     mths = [mpmath.mpf(float(x)) for x in th[idx]]
     ref = evaluate(disk, mths, mpmath.mpf(p), mpmath.mpf(q), dps=20)
@@ -117,8 +128,9 @@ def main() -> None:
             ths = thetas_mp(N_TABLE, dps)
             for name, fn in METHODS.items():
                 sec = fn(disk, ths, p, q, dps)
-                rows.append((label, str(dps), name, f"{sec * 1e3:.1f} ms"))
-    print_table(rows, ("solution", "dps", "method", "time (1000 pts)"))
+                note = f" (sampled {hyp_sample(dps)} pts)" if "hyp2f1" in name else ""
+                rows.append((label, str(dps), name + note, f"{sec * 1e3:.1f} ms"))
+    print_table(rows, ("solution", "dps", "method", f"time ({N_TABLE} pts)"))
     print()
     frows = []
     for label, (p, q) in (("regular b1", (1.0, 0.0)), ("particular", (0.7, -0.3))):

@@ -237,7 +237,7 @@ def _build(
     return Expansions(prec, frob, centres, cuts)
 
 
-@lru_cache(maxsize=16)
+@lru_cache(maxsize=8)
 def expansions(
     gamma: Fraction, delta: Fraction, prec: int, centres: tuple[Fraction, ...] = CENTRES
 ) -> Expansions:
