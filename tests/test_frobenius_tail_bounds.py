@@ -98,3 +98,12 @@ def test_mp_reference_agrees_with_bounded_sum():
         ref, _ = direct_sum(disk, t, 85, 1, 1)
     with working_precision(300):
         assert b.overlaps(flint.arb(mpmath.nstr(ref, 85)))
+
+
+def test_taylor_basis_matches_the_plain_recurrence_exactly():
+    from heundisk.frobenius.recurrence import _taylor_reference, taylor_basis
+
+    g, d, t0 = Fraction(94, 29), Fraction(6, 29), Fraction(171, 256)
+    L1, L2 = taylor_basis(g, d, t0, [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1))], 12)
+    assert _taylor_reference(g, d, t0, Fraction(1), Fraction(0), 12) == L1
+    assert _taylor_reference(g, d, t0, Fraction(0), Fraction(1), 12) == L2

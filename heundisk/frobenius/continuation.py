@@ -26,7 +26,7 @@ from flint import arb, arb_poly
 
 from . import bounds
 from ._arb import arb_from_fraction, working_precision
-from .recurrence import shifted_polynomials, taylor_series
+from .recurrence import shifted_polynomials, taylor_basis
 from .series import FrobeniusCentre, frobenius_centre
 
 __all__ = ["CENTRES", "Expansions", "design", "expansions", "region_bounds"]
@@ -203,8 +203,7 @@ def _build(
                 break
             N = int(N * 1.25) + 8
         polys = shifted_polynomials(g, d, t0b)
-        L1 = taylor_series(g, d, t0b, one, zero, N + 1, polys)
-        L2 = taylor_series(g, d, t0b, zero, one, N + 1, polys)
+        L1, L2 = taylor_basis(g, d, t0b, [(one, zero), (zero, one)], N + 1, polys)
         KL1 = bounds.majorant_constant(L1, t0b, s)
         KL2 = bounds.majorant_constant(L2, t0b, s)
         # match at the lower boundary of this region (shared with the previous region)
@@ -215,13 +214,14 @@ def _build(
         l2 = _eval_with_tail(L2, xm, *bounds.tail_bounds(KL2, s, N, etam, t0b))
         W = l1[0] * l2[1] - l2[0] * l1[1]
         (v1, d1), (v2, d2) = prev_eval(tm, None)
-        coef = []
+        coef, ab = [], []
         for v, dv in ((v1, d1), (v2, d2)):
             alpha = (v * l2[1] - dv * l2[0]) / W
             beta = (dv * l1[0] - v * l1[1]) / W
+            ab.append((alpha, beta))
             coef.append([alpha * a + beta * b for a, b in zip(L1, L2, strict=True)])
-        K1 = bounds.majorant_constant(coef[0], t0b, s)
-        K2 = bounds.majorant_constant(coef[1], t0b, s)
+        # |α L1 + β L2| <= |α| K_L1 (m+1)^s R^-m + |β| K_L2 (m+1)^s R^-m: no new scan needed
+        K1, K2 = ((abs(al) * KL1 + abs(be) * KL2).abs_upper() for al, be in ab)
         oc = OrdinaryCentre(t0, t0b, lo, hi, eta, N, s, coef[0], coef[1], K1, K2)
         centres.append(oc)
 

@@ -165,6 +165,65 @@ def taylor_series(
     >>> taylor_series(Fraction(10, 3), Fraction(0), Fraction(1), Fraction(1), Fraction(0), 3)
     [Fraction(1, 1), Fraction(0, 1), Fraction(5, 3)]
     """
+    return taylor_basis(gamma, delta, t0, [(a0, a1)], n, polys)[0]
+
+
+def taylor_basis(
+    gamma: Num,
+    delta: Num,
+    t0: Num,
+    initial: list[tuple[Num, Num]],
+    n: int,
+    polys: tuple | None = None,
+) -> list[list[Num]]:
+    """:func:`taylor_series` for several initial conditions in one pass (shared products).
+
+    Examples
+    --------
+    >>> g, d, t0 = Fraction(3), Fraction(1, 5), Fraction(1, 2)
+    >>> L = taylor_basis(g, d, t0, [(1, 0), (0, 1)], 6)
+    >>> L[0] == taylor_series(g, d, t0, 1, 0, 6)
+    True
+    """
+    p2, p1, p0 = polys if polys is not None else shifted_polynomials(gamma, delta, t0)
+    inv = 1 / p2[0]
+    # the recurrence coefficients of a_{m+2-k}, as (k, factor(m)) with the division by
+    # p2_0 (m+2)(m+1) folded in
+    out = []
+    for a0, a1 in initial:
+        out.append([a0, a1][:n])
+    for m in range(n - 2):
+        terms = []
+        for k in range(1, 6):
+            j = m + 2 - k
+            if j >= 2:
+                terms.append((j, p2[k] * (j * (j - 1))))
+        for k in range(5):
+            j = m + 1 - k
+            if j >= 1:
+                terms.append((j, p1[k] * j))
+        for k in range(3):
+            j = m - k
+            if j >= 0:
+                terms.append((j, p0[k]))
+        scale = -inv / ((m + 2) * (m + 1))
+        # merge equal indices: one product per previous coefficient and solution
+        merged: dict[int, Num] = {}
+        for j, f in terms:
+            merged[j] = merged[j] + f if j in merged else f
+        factors = [(j, f * scale) for j, f in merged.items()]
+        for a in out:
+            s = 0
+            for j, f in factors:
+                s += f * a[j]
+            a.append(s)
+    return out
+
+
+def _taylor_reference(
+    gamma: Num, delta: Num, t0: Num, a0: Num, a1: Num, n: int, polys: tuple | None = None
+) -> list[Num]:
+    """The plain recurrence (kept as the readable definition; used in the tests)."""
     p2, p1, p0 = polys if polys is not None else shifted_polynomials(gamma, delta, t0)
     a: list[Num] = [a0, a1][:n]
     for m in range(n - 2):
