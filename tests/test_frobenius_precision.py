@@ -71,3 +71,26 @@ def test_near_a_zero_of_b_the_digits_stay_correct():
 def test_bad_input_names_the_parameter(kwargs):
     with pytest.raises(ParameterError):
         evaluate(Disk.thin(), **kwargs)
+
+
+def test_dps1000_wronskian_at_half_pi_and_tiny_theta():
+    toy = Disk.euler_toy()
+    for th in ("pi/2", "1e-8"):
+        b1, d1 = regular_solution(toy, th, dps=1000)
+        b2, d2 = log_solution(toy, th, dps=1000)
+        with mpmath.workdps(1010):
+            x = mpmath.pi / 2 if th == "pi/2" else mpmath.mpf(th)
+            W = (b1 * d2 - b2 * d1) * mpmath.sin(x) ** 3
+            assert abs(W + 8) < mpmath.mpf(10) ** -990
+
+
+def test_precision_loss_is_raised_not_returned(monkeypatch):
+    from heundisk import PrecisionLossError
+    from heundisk.frobenius import solutions
+
+    disk = Disk.euler_toy()
+    b1, _ = regular_solution(disk, "0.8", dps=60)
+    b2, _ = log_solution(disk, "0.8", dps=60)
+    monkeypatch.setattr(solutions, "_MAX_RETRIES", 0)  # no second attempt allowed
+    with pytest.raises(PrecisionLossError):
+        evaluate(disk, ["0.8"], b2, -b1, dps=30)  # b(0.8) ~ 1e-60: cancels everything

@@ -10,6 +10,13 @@ recurrence; b1 and b2 are carried over by matching value and derivative at the b
 between consecutive regions (the Wronskian system of the local basis), every value there including
 its proven tail bound. Everything is ball arithmetic (python-flint ``arb``), so the final radius
 covers rounding, truncation and the propagation through the connection.
+
+A caveat measured, not hidden: ball radii of the forward Taylor recurrence grow faster than the
+coefficients (arb propagates absolute values; all coefficients of :math:`P_2(t_0+x)` are positive,
+so the radius grows like :math:`1/u_*^n` with :math:`P_2(t_0+u_*) = 2P_2(t_0)`, about
+:math:`4^n` at :math:`t_0 = 1`). Evaluated at :math:`|x| \le \eta t_0` with η ≤ 1/5 the
+contribution :math:`(4\eta)^n` still decays, so the results keep (tested) all but ~10 bits;
+a design with η near 1/4 at t0 = 1 would not.
 """
 
 from __future__ import annotations
