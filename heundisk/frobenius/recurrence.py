@@ -186,32 +186,23 @@ def taylor_basis(
     True
     """
     p2, p1, p0 = polys if polys is not None else shifted_polynomials(gamma, delta, t0)
-    inv = 1 / p2[0]
-    # the recurrence coefficients of a_{m+2-k}, as (k, factor(m)) with the division by
-    # p2_0 (m+2)(m+1) folded in
-    out = []
-    for a0, a1 in initial:
-        out.append([a0, a1][:n])
+    inv = -1 / p2[0]
+    # a_{m+2} = sum_k f_k(m) a_{m+2-k}, k = 1..5, with
+    # f_k = -(p2_k j(j-1) + p1_{k-1} j + p0_{k-2}) / (p2_0 (m+2)(m+1)), j = m+2-k
+    # (the j(j-1) and j factors vanish by themselves where the series has no such term)
+    q2 = [x * inv for x in p2]
+    q1 = [x * inv for x in p1]
+    q0 = [x * inv for x in p0]
+    out = [[a0, a1][:n] for a0, a1 in initial]
     for m in range(n - 2):
-        terms = []
-        for k in range(1, 6):
+        den = (m + 2) * (m + 1)
+        factors = []
+        for k in range(1, min(5, m + 2) + 1):
             j = m + 2 - k
-            if j >= 2:
-                terms.append((j, p2[k] * (j * (j - 1))))
-        for k in range(5):
-            j = m + 1 - k
-            if j >= 1:
-                terms.append((j, p1[k] * j))
-        for k in range(3):
-            j = m - k
-            if j >= 0:
-                terms.append((j, p0[k]))
-        scale = -inv / ((m + 2) * (m + 1))
-        # merge equal indices: one product per previous coefficient and solution
-        merged: dict[int, Num] = {}
-        for j, f in terms:
-            merged[j] = merged[j] + f if j in merged else f
-        factors = [(j, f * scale) for j, f in merged.items()]
+            f = q2[k] * (j * (j - 1)) + q1[k - 1] * j
+            if 2 <= k <= 4:
+                f += q0[k - 2]
+            factors.append((j, f / den))
         for a in out:
             s = 0
             for j, f in factors:

@@ -90,6 +90,9 @@ def _parse_thetas(values: list[object], prec: int) -> list[mpmath.mpf]:
     for v in values:
         if isinstance(v, mpmath.mpf) and mpmath.isfinite(v):
             # fast path for tables: the check of parse_theta, without re-rounding the input
+            if 0.0 < float(v) < 1.5707963:
+                out.append(v)
+                continue
             if half_pi is None:
                 with mpmath.workdps(pdps + 10):
                     half_pi = mpmath.pi / 2
