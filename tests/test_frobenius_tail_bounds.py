@@ -107,3 +107,17 @@ def test_taylor_basis_matches_the_plain_recurrence_exactly():
     L1, L2 = taylor_basis(g, d, t0, [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1))], 12)
     assert _taylor_reference(g, d, t0, Fraction(1), Fraction(0), 12) == L1
     assert _taylor_reference(g, d, t0, Fraction(0), Fraction(1), 12) == L2
+
+
+def test_tapered_horner_encloses_plain_horner():
+    from flint import arb_poly
+
+    from heundisk.frobenius.horner import TaperedPoly
+
+    with working_precision(3000):
+        coeffs = [flint.arb(1) / (k + 1) for k in range(600)]
+        P = arb_poly(coeffs)
+        x = flint.arb(1) / 7
+        plain, tapered = P(x), TaperedPoly(P, 3000, 1 / 7)(x)
+        assert plain.overlaps(tapered)
+        assert tapered.rel_accuracy_bits() > 2900

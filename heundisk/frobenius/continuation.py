@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import bisect
 import itertools
-import math
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
@@ -33,6 +32,7 @@ from flint import arb, arb_poly
 
 from . import bounds
 from ._arb import arb_from_fraction, working_precision
+from .horner import TAPER_PREC, TaperedPoly
 from .recurrence import shifted_polynomials, taylor_basis
 from .series import FrobeniusCentre, frobenius_centre
 
@@ -90,39 +90,6 @@ def region_bounds(centres: tuple[Fraction, ...] = CENTRES) -> list[tuple[Fractio
         cuts.append(2 * a * b / (a + b))
     edges = [Fraction(0), *cuts, T_MAX]
     return list(itertools.pairwise(edges))
-
-
-class TaperedPoly:
-    """Horner evaluation in blocks whose working precision falls with the index.
-
-    At |x| <= η t0 the term a_k x^k is about η^k times the leading ones, so the block starting at
-    index k needs only ``prec - k log2(1/η)`` bits (plus a margin); the blocks are evaluated from
-    the top down, each at its own precision, and joined by x^B. The result is still a rigorous
-    ball (every operation is), only cheaper: about 2.5× at 1000 digits.
-    """
-
-    def __init__(self, P: arb_poly, prec: int, eta: float, nblocks: int = 8):
-        coeffs = P.coeffs()
-        n = len(coeffs)
-        self.B = max(1, -(-n // nblocks))
-        drop = math.log2(1 / eta)
-        self.blocks = [
-            (arb_poly(coeffs[i : i + self.B]), max(64, prec - int(i * drop) + 64))
-            for i in range(0, n, self.B)
-        ]
-        self.prec = prec
-
-    def __call__(self, x: arb) -> arb:
-        y = x**self.B
-        acc = arb(0)
-        for Pj, pj in reversed(self.blocks):
-            with working_precision(min(pj, self.prec)):
-                acc = acc * (y * 1) + Pj(x * 1)
-        return acc
-
-
-#: Above this working precision the tapered Horner pays for its bookkeeping.
-TAPER_PREC = 700
 
 
 @dataclass

@@ -9,11 +9,13 @@ beyond by :mod:`heundisk.frobenius.continuation`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+import flint
 from flint import arb, arb_poly
 
 from . import bounds
+from .horner import TAPER_PREC, TaperedPoly
 from .recurrence import log_series, regular_series
 
 __all__ = ["FrobeniusCentre", "frobenius_centre"]
@@ -48,6 +50,20 @@ class FrobeniusCentre:
         if len(tails) == 8:  # already converted
             return tails[4:]
         return tuple(arb(0, r) for r in tails)
+
+    def tapered(self) -> FrobeniusCentre:
+        """A copy whose four series are evaluated with :class:`~.horner.TaperedPoly`."""
+        prec = flint.ctx.prec
+        if prec <= TAPER_PREC:
+            return self
+        eta = float(self.eta.abs_upper())
+        return replace(
+            self,
+            c=TaperedPoly(self.c, prec, eta),
+            d=TaperedPoly(self.d, prec, eta),
+            dc=TaperedPoly(self.dc, prec, eta),
+            dd=TaperedPoly(self.dd, prec, eta),
+        )
 
     def evaluate(
         self, t: arb, p: arb, q: arb, tails: tuple[arb, arb, arb, arb] | None = None

@@ -68,11 +68,12 @@ def evaluate_balls(
                 if r == 0:
                     tails = exp.frob.tails()
                     cache[r] = (*tails, *exp.frob.error_balls(tails))
+                    frob = exp.frob.tapered()
                 else:
                     P, dP, tv, td = exp.centres[r - 1].combined(p, q)
                     cache[r] = (P, dP, arb(0, tv), arb(0, td))
             if r == 0:
-                val, der = exp.frob.evaluate(t, p, q, cache[r])
+                val, der = frob.evaluate(t, p, q, cache[r])
             else:
                 P, dP, ev, ed = cache[r]
                 x = t - exp.centres[r - 1].t0b
