@@ -98,3 +98,26 @@ def test_mp_reference_agrees_with_bounded_sum():
         ref, _ = direct_sum(disk, t, 85, 1, 1)
     with working_precision(300):
         assert b.overlaps(flint.arb(mpmath.nstr(ref, 85)))
+
+
+def test_taylor_basis_matches_the_plain_recurrence_exactly():
+    from heundisk.frobenius.recurrence import _taylor_reference, taylor_basis
+
+    g, d, t0 = Fraction(94, 29), Fraction(6, 29), Fraction(171, 256)
+    L1, L2 = taylor_basis(g, d, t0, [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1))], 12)
+    assert _taylor_reference(g, d, t0, Fraction(1), Fraction(0), 12) == L1
+    assert _taylor_reference(g, d, t0, Fraction(0), Fraction(1), 12) == L2
+
+
+def test_tapered_horner_encloses_plain_horner():
+    from flint import arb_poly
+
+    from heundisk.frobenius.horner import TaperedPoly
+
+    with working_precision(3000):
+        coeffs = [flint.arb(1) / (k + 1) for k in range(600)]
+        P = arb_poly(coeffs)
+        x = flint.arb(1) / 7
+        plain, tapered = P(x), TaperedPoly(P, 3000, 1 / 7)(x)
+        assert plain.overlaps(tapered)
+        assert tapered.rel_accuracy_bits() > 2900

@@ -10,20 +10,30 @@ recurrence; b1 and b2 are carried over by matching value and derivative at the b
 between consecutive regions (the Wronskian system of the local basis), every value there including
 its proven tail bound. Everything is ball arithmetic (python-flint ``arb``), so the final radius
 covers rounding, truncation and the propagation through the connection.
+
+A caveat measured, not hidden: ball radii of the forward Taylor recurrence grow faster than the
+coefficients (arb propagates absolute values; all coefficients of :math:`P_2(t_0+x)` are positive,
+so the radius grows like :math:`1/u_*^n` with :math:`P_2(t_0+u_*) = 2P_2(t_0)`, about
+:math:`4^n` at :math:`t_0 = 1`). Evaluated at :math:`|x| \le \eta t_0` with η ≤ 1/5 the
+contribution :math:`(4\eta)^n` still decays, so the results keep (tested) all but ~10 bits;
+a design with η near 1/4 at t0 = 1 would not.
 """
 
 from __future__ import annotations
 
 import bisect
+import itertools
 from dataclasses import dataclass
 from fractions import Fraction
 from functools import lru_cache
 
+import flint
 from flint import arb, arb_poly
 
 from . import bounds
 from ._arb import arb_from_fraction, working_precision
-from .recurrence import shifted_polynomials, taylor_series
+from .horner import TAPER_PREC, TaperedPoly
+from .recurrence import shifted_polynomials, taylor_basis
 from .series import FrobeniusCentre, frobenius_centre
 
 __all__ = ["CENTRES", "Expansions", "design", "expansions", "region_bounds"]
@@ -52,7 +62,16 @@ def design(ratio: Fraction) -> tuple[Fraction, ...]:
 
 
 #: Ordinary expansion centres in t of the arbitrary-precision path; the last is t = 1 (θ = π/2).
+#: Few centres with long series at high precision (each centre costs a recurrence of N terms),
+#: many with short series at low precision (where the per-point Horner dominates).
 CENTRES: tuple[Fraction, ...] = design(Fraction(1, 5))
+CENTRES_LOW: tuple[Fraction, ...] = design(Fraction(1, 14))
+CENTRES_HIGH: tuple[Fraction, ...] = design(Fraction(1, 8))
+
+
+def centres_for(prec: int) -> tuple[Fraction, ...]:
+    """The centre design used at `prec` bits."""
+    return CENTRES_LOW if prec <= TAPER_PREC else CENTRES_HIGH
 
 
 def region_bounds(centres: tuple[Fraction, ...] = CENTRES) -> list[tuple[Fraction, Fraction]]:
@@ -67,10 +86,10 @@ def region_bounds(centres: tuple[Fraction, ...] = CENTRES) -> list[tuple[Fractio
     [0.1649, 0.2371]
     """
     cuts = [centres[0] / (1 + centres[0])]
-    for a, b in zip(centres, centres[1:], strict=False):
+    for a, b in itertools.pairwise(centres):
         cuts.append(2 * a * b / (a + b))
     edges = [Fraction(0), *cuts, T_MAX]
-    return list(zip(edges, edges[1:], strict=False))
+    return list(itertools.pairwise(edges))
 
 
 @dataclass
@@ -98,7 +117,12 @@ class OrdinaryCentre:
             P = arb_poly(self.b1) * p + arb_poly(self.b2) * q
             K = abs(p) * self.K1 + abs(q) * self.K2
         tv, td = bounds.tail_bounds(K.abs_upper(), self.s, self.N, self.eta, self.t0b)
-        return P, P.derivative(), tv, td
+        dP = P.derivative()
+        prec = flint.ctx.prec
+        if prec > TAPER_PREC:
+            eta = float(self.eta.abs_upper())
+            return TaperedPoly(P, prec, eta), TaperedPoly(dP, prec, eta), tv, td
+        return P, dP, tv, td
 
 
 def _eval_with_tail(coeffs: list[arb], x: arb, tv: arb, td: arb) -> tuple[arb, arb]:
@@ -131,7 +155,7 @@ def _build(
     g = arb_from_fraction(gamma)
     d = arb_from_fraction(delta)
     regions = region_bounds(centres_t)
-    lo0, hi0 = regions[0]
+    _, hi0 = regions[0]
     frob = frobenius_centre(g, d, arb_from_fraction(hi0 * (1 + _SLACK)), bits)
     one, zero = arb(1), arb(0)
 
@@ -153,8 +177,7 @@ def _build(
                 break
             N = int(N * 1.25) + 8
         polys = shifted_polynomials(g, d, t0b)
-        L1 = taylor_series(g, d, t0b, one, zero, N + 1, polys)
-        L2 = taylor_series(g, d, t0b, zero, one, N + 1, polys)
+        L1, L2 = taylor_basis(g, d, t0b, [(one, zero), (zero, one)], N + 1, polys)
         KL1 = bounds.majorant_constant(L1, t0b, s)
         KL2 = bounds.majorant_constant(L2, t0b, s)
         # match at the lower boundary of this region (shared with the previous region)
@@ -165,13 +188,14 @@ def _build(
         l2 = _eval_with_tail(L2, xm, *bounds.tail_bounds(KL2, s, N, etam, t0b))
         W = l1[0] * l2[1] - l2[0] * l1[1]
         (v1, d1), (v2, d2) = prev_eval(tm, None)
-        coef = []
+        coef, ab = [], []
         for v, dv in ((v1, d1), (v2, d2)):
             alpha = (v * l2[1] - dv * l2[0]) / W
             beta = (dv * l1[0] - v * l1[1]) / W
+            ab.append((alpha, beta))
             coef.append([alpha * a + beta * b for a, b in zip(L1, L2, strict=True)])
-        K1 = bounds.majorant_constant(coef[0], t0b, s)
-        K2 = bounds.majorant_constant(coef[1], t0b, s)
+        # |α L1 + β L2| <= |α| K_L1 (m+1)^s R^-m + |β| K_L2 (m+1)^s R^-m: no new scan needed
+        K1, K2 = ((abs(al) * KL1 + abs(be) * KL2).abs_upper() for al, be in ab)
         oc = OrdinaryCentre(t0, t0b, lo, hi, eta, N, s, coef[0], coef[1], K1, K2)
         centres.append(oc)
 
@@ -187,7 +211,7 @@ def _build(
     return Expansions(prec, frob, centres, cuts)
 
 
-@lru_cache(maxsize=16)
+@lru_cache(maxsize=8)
 def expansions(
     gamma: Fraction, delta: Fraction, prec: int, centres: tuple[Fraction, ...] = CENTRES
 ) -> Expansions:

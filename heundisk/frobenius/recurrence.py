@@ -1,4 +1,4 @@
-r"""Coefficient recurrences of the Heun form (24), at the singular point t = 0 and at ordinary points.
+r"""Coefficient recurrences of the Heun form (24): at the singular point t = 0, at ordinary points.
 
 With :math:`t = \tan(\theta/2)`, Eq. (21) becomes (24),
 
@@ -94,8 +94,8 @@ def log_series(
     Examples
     --------
     >>> C, d = log_series(Fraction(3), Fraction(0), 5)
-    >>> C, d
-    (Fraction(2, 1), [Fraction(1, 1), Fraction(0, 1), Fraction(0, 1), Fraction(0, 1), Fraction(-13, 4)])
+    >>> C, d[1:3], d[4]
+    (Fraction(2, 1), [Fraction(0, 1), Fraction(0, 1)], Fraction(-13, 4))
     """
     if c is None or len(c) < n:
         c = regular_series(gamma, delta, max(n, 1), one)
@@ -153,8 +153,9 @@ def shifted_polynomials(gamma: Num, delta: Num, t0: Num) -> tuple[list[Num], ...
 def taylor_series(
     gamma: Num, delta: Num, t0: Num, a0: Num, a1: Num, n: int, polys: tuple | None = None
 ) -> list[Num]:
-    """Taylor coefficients a_0..a_{n-1} at the ordinary point t0 of the solution with b(t0) = a0,
-    b'(t0) = a1 (t0 > 0).
+    """Taylor coefficients a_0..a_{n-1} of the solution with b(t0) = a0, b'(t0) = a1.
+
+    At an ordinary point t0 > 0 of (24).
 
     Examples
     --------
@@ -164,6 +165,56 @@ def taylor_series(
     >>> taylor_series(Fraction(10, 3), Fraction(0), Fraction(1), Fraction(1), Fraction(0), 3)
     [Fraction(1, 1), Fraction(0, 1), Fraction(5, 3)]
     """
+    return taylor_basis(gamma, delta, t0, [(a0, a1)], n, polys)[0]
+
+
+def taylor_basis(
+    gamma: Num,
+    delta: Num,
+    t0: Num,
+    initial: list[tuple[Num, Num]],
+    n: int,
+    polys: tuple | None = None,
+) -> list[list[Num]]:
+    """:func:`taylor_series` for several initial conditions in one pass (shared products).
+
+    Examples
+    --------
+    >>> g, d, t0 = Fraction(3), Fraction(1, 5), Fraction(1, 2)
+    >>> L = taylor_basis(g, d, t0, [(1, 0), (0, 1)], 6)
+    >>> L[0] == taylor_series(g, d, t0, 1, 0, 6)
+    True
+    """
+    p2, p1, p0 = polys if polys is not None else shifted_polynomials(gamma, delta, t0)
+    inv = -1 / p2[0]
+    # a_{m+2} = sum_k f_k(m) a_{m+2-k}, k = 1..5, with
+    # f_k = -(p2_k j(j-1) + p1_{k-1} j + p0_{k-2}) / (p2_0 (m+2)(m+1)), j = m+2-k
+    # (the j(j-1) and j factors vanish by themselves where the series has no such term)
+    q2 = [x * inv for x in p2]
+    q1 = [x * inv for x in p1]
+    q0 = [x * inv for x in p0]
+    out = [[a0, a1][:n] for a0, a1 in initial]
+    for m in range(n - 2):
+        den = (m + 2) * (m + 1)
+        factors = []
+        for k in range(1, min(5, m + 2) + 1):
+            j = m + 2 - k
+            f = q2[k] * (j * (j - 1)) + q1[k - 1] * j
+            if 2 <= k <= 4:
+                f += q0[k - 2]
+            factors.append((j, f / den))
+        for a in out:
+            s = 0
+            for j, f in factors:
+                s += f * a[j]
+            a.append(s)
+    return out
+
+
+def _taylor_reference(
+    gamma: Num, delta: Num, t0: Num, a0: Num, a1: Num, n: int, polys: tuple | None = None
+) -> list[Num]:
+    """The plain recurrence (kept as the readable definition; used in the tests)."""
     p2, p1, p0 = polys if polys is not None else shifted_polynomials(gamma, delta, t0)
     a: list[Num] = [a0, a1][:n]
     for m in range(n - 2):

@@ -9,11 +9,13 @@ beyond by :mod:`heundisk.frobenius.continuation`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+import flint
 from flint import arb, arb_poly
 
 from . import bounds
+from .horner import TAPER_PREC, TaperedPoly
 from .recurrence import log_series, regular_series
 
 __all__ = ["FrobeniusCentre", "frobenius_centre"]
@@ -42,17 +44,38 @@ class FrobeniusCentre:
         tvD, tdD = bounds.tail_bounds(self.K2, self.s, self.N, e, one)
         return tv1, td1, tvD, tdD
 
+    @staticmethod
+    def error_balls(tails: tuple[arb, ...]) -> tuple[arb, ...]:
+        """[-r, r] balls of the tail bounds, to add to the truncated sums."""
+        if len(tails) == 8:  # already converted
+            return tails[4:]
+        return tuple(arb(0, r) for r in tails)
+
+    def tapered(self) -> FrobeniusCentre:
+        """A copy whose four series are evaluated with :class:`~.horner.TaperedPoly`."""
+        prec = flint.ctx.prec
+        if prec <= TAPER_PREC:
+            return self
+        eta = float(self.eta.abs_upper())
+        return replace(
+            self,
+            c=TaperedPoly(self.c, prec, eta),
+            d=TaperedPoly(self.d, prec, eta),
+            dc=TaperedPoly(self.dc, prec, eta),
+            dd=TaperedPoly(self.dd, prec, eta),
+        )
+
     def evaluate(
         self, t: arb, p: arb, q: arb, tails: tuple[arb, arb, arb, arb] | None = None
     ) -> tuple[arb, arb]:
-        """b = p b1 + q b2 and db/dt at 0 < t <= eta, tails included in the radius."""
-        tv1, td1, tvD, tdD = self.tails() if tails is None else tails
-        b1 = self.c(t) + arb(0, tv1)
-        b1t = self.dc(t) + arb(0, td1)
+        """B = p b1 + q b2 and db/dt at 0 < t <= eta, tails included in the radius."""
+        e1, e1t, eD, eDt = self.error_balls(self.tails() if tails is None else tails)
+        b1 = self.c(t) + e1
+        b1t = self.dc(t) + e1t
         if q == 0:
             return p * b1, p * b1t
-        D = self.d(t) + arb(0, tvD)
-        Dt = self.dd(t) + arb(0, tdD)
+        D = self.d(t) + eD
+        Dt = self.dd(t) + eDt
         lt = t.log()
         inv = 1 / t
         inv2 = inv * inv
