@@ -193,13 +193,16 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
     ...     up = below + mpmath.ldexp(1, below.exp)  # one unit more: above π/2
     >>> up > mpmath.pi / 2, parse_theta(up, 60) == parse_theta("pi/2", 60)
     (True, True)
+    >>> parse_theta("24*pi/48", 30) == parse_theta("pi/2", 30)
+    True
     >>> parse_theta("2.0", 15)
     Traceback (most recent call last):
     ...
     heundisk.errors.ParameterError: theta must satisfy 0 < theta <= pi/2, got 2.0
     """
     check_dps(dps)
-    with mpmath.workdps(dps):
+    # read with guard digits: "24*pi/48" must not land one rounding above pi/2
+    with mpmath.workdps(dps + 20):
         if isinstance(value, str):
             text = value.strip()
             try:
@@ -214,13 +217,15 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
         if not mpmath.isfinite(theta):
             raise ParameterError(name, value, "a finite real number")
         half_pi = mpmath.pi / 2
-        rounded = isinstance(value, mpmath.mpf | float)
-        if theta > half_pi and rounded and _within_ulp(value, half_pi):
-            # π/2 rounded up at the precision it was made with: it means π/2
-            theta = half_pi
+        if theta > half_pi:
+            if isinstance(value, str) and theta - half_pi <= mpmath.mpf(10) ** -(dps + 15):
+                theta = half_pi  # an expression equal to pi/2, up to the rounding of its terms
+            elif isinstance(value, mpmath.mpf | float) and _within_ulp(value, half_pi):
+                theta = half_pi  # pi/2 rounded up at the precision it was made with
         if not 0 < theta <= half_pi:
             raise ParameterError(name, value, _ALLOWED_THETA)
-        return theta
+    with mpmath.workdps(dps):
+        return +theta
 
 
 def _within_ulp(value: mpmath.mpf | float, target: mpmath.mpf) -> bool:

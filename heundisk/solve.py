@@ -138,7 +138,8 @@ def _evaluate(
             theta0 = parse_theta(solution.theta0, work, "theta0")
             b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
         else:
-            theta0, b0, v00 = integrate.seed(disk, solution, dps=work, down_to=min(thetas))
+            lowest = min(thetas, key=lambda t: parse_theta(t, 20))
+            theta0, b0, v00 = integrate.seed(disk, solution, dps=work, down_to=lowest)
         return integrate.evaluate(disk, thetas, theta0, b0, v00, dps=work)
 
     evaluate = _basis_method(method)

@@ -602,9 +602,25 @@ def _frob(which: str, key) -> Callable[[], list[sp.Expr]]:
         b1, b2 = derived_frobenius()
         printed = FROB_B1[key] if which == "b1" else FROB_B2[key]
         derived = b1[key] if which == "b1" else b2[key]
-        return [printed - derived]
+        return [printed - derived, _solver_residual(which, key, printed)]
 
     return f
+
+
+def _solver_residual(which: str, key, printed: sp.Expr) -> sp.Expr:
+    """Printed coefficient minus the one of the solver's own recurrence (heundisk.frobenius).
+
+    The solver normalises b2 by d0 = 1, d2 = 0, i.e. C a0 = 2(γ - 2 - δ²) and c2 = 0 in the
+    paper's notation; both entries are checked in that normalisation too.
+    """
+    from ..frobenius.recurrence import log_series, regular_series
+
+    c = regular_series(gamma, delta, 5, sp.Integer(1))
+    if which == "b1":
+        return printed - c[key]
+    C, d = log_series(gamma, delta, 5, c, sp.Integer(1))
+    ours = C if key == "log" else d[key + 2]
+    return printed.subs({Ca0: 2 * _G, c2s: 0}) - ours
 
 
 def _registry() -> list[_Spec]:
@@ -920,7 +936,12 @@ def _registry() -> list[_Spec]:
                 _FROB_B1_TEXT[n],
                 _frob("b1", n),
                 angles=[],
-                reading="Coefficient of u^n in b1/a0, u = tan(θ/2)." if n == 1 else "",
+                reading="Coefficient of u^n in b1/a0, u = tan(θ/2). Every Frobenius entry is "
+                "checked twice: against the series of the derived (24) computed here, and "
+                "against the recurrence of the solver (heundisk.frobenius; for b2 in its "
+                "normalisation C a0 = 2(γ-2-δ²), c2 = 0)."
+                if n == 1
+                else "",
             )
             for n in (1, 2, 3)
         ],
