@@ -1,6 +1,6 @@
 """Timings of the Frobenius engine against mpmath's hyp2f1, point by point (not a test).
 
-Run:  PYTHONPATH=. python benchmarks/bench_frobenius.py [--quick]
+Run:  make bench   (or: .venv/bin/python benchmarks/bench_frobenius.py [--quick])
 
 Each method is a function ``(disk, thetas, p, q, dps) -> seconds``; add a row by adding a function
 to METHODS. The 2F1 rows use b_hyp(θ) = Re[z^a1 (1−z)^b1 2F1(A, B; C; z)], z = (1 + i cot θ)/2
@@ -76,11 +76,54 @@ def hyp2f1_pointwise(disk, thetas, p, q, dps):
         return (time.perf_counter() - t) * len(thetas) / len(sample)
 
 
+def _sampled(thetas, dps):
+    m = hyp_sample(dps)
+    step = max(1, len(thetas) // m)
+    return thetas[::step][:m]
+
+
+def hypergeometric_mpmath(disk, thetas, p, q, dps):
+    """heundisk.hypergeometric: the certified 2F1 method (two working precisions compared)."""
+    from heundisk.hypergeometric import evaluate as hyp_evaluate
+
+    sample = _sampled(thetas, dps)
+    t = time.perf_counter()
+    hyp_evaluate(disk, sample, p, q, dps=dps)
+    return (time.perf_counter() - t) * len(thetas) / len(sample)
+
+
+def hypergeometric_flint(disk, thetas, p, q, dps):
+    """heundisk.hypergeometric's flint backend: acb.hypgeom_2f1 balls, per basis function."""
+    from heundisk.hypergeometric.flint_backend import solution_mpf
+
+    sample = _sampled(thetas, dps)
+    which = ["regular"] if not q else ["regular", "log"]
+    t = time.perf_counter()
+    for th in sample:
+        for w in which:
+            solution_mpf(disk, th, dps=dps, which=w)
+    return (time.perf_counter() - t) * len(thetas) / len(sample)
+
+
+def ode_taylor(disk, thetas, p, q, dps):
+    """heundisk.integrate: ball Taylor integration of (17)-(18) over the whole table at once."""
+    from heundisk.integrate import evaluate as ode_evaluate
+
+    t = time.perf_counter()
+    ode_evaluate(disk, thetas, "pi/4", 1, "0.5", dps=dps)
+    return time.perf_counter() - t
+
+
 METHODS: dict[str, Callable] = {
     "frobenius (cold: incl. expansions)": frobenius_cold,
     "frobenius (warm: cached expansions)": frobenius_warm,
     "mpmath hyp2f1 pointwise (scaled)": hyp2f1_pointwise,
+    "hypergeometric module, mpmath (scaled)": hypergeometric_mpmath,
+    "hypergeometric module, flint balls (scaled)": hypergeometric_flint,
+    "ode: ball Taylor integrator": ode_taylor,
 }
+# rows too slow to time at high precision on this machine (minutes per table)
+MAX_DPS = {"hypergeometric module": 100, "ode": 100}
 
 
 def float64_row(disk, p, q):
@@ -127,8 +170,11 @@ def main() -> None:
         for dps in dpss:
             ths = thetas_mp(N_TABLE, dps)
             for name, fn in METHODS.items():
+                cap = next((v for k, v in MAX_DPS.items() if name.startswith(k)), None)
+                if cap is not None and dps > cap:
+                    continue
                 sec = fn(disk, ths, p, q, dps)
-                note = f" (sampled {hyp_sample(dps)} pts)" if "hyp2f1" in name else ""
+                note = f" (sampled {hyp_sample(dps)} pts)" if "scaled" in name else ""
                 rows.append((label, str(dps), name + note, f"{sec * 1e3:.1f} ms"))
     print_table(rows, ("solution", "dps", "method", f"time ({N_TABLE} pts)"))
     print()
