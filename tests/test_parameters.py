@@ -89,7 +89,8 @@ def test_invalid_disks_are_rejected_with_the_parameter_named(kwargs, name, fragm
 
 
 def test_triangle_inequality_boundary_is_allowed():
-    Disk("1/4", "1/2")  # beta = 2 alpha: the planar lamina itself
+    lamina = Disk("1/4", "1/2")  # beta = 2 alpha: the planar lamina itself
+    assert lamina.beta == 2 * lamina.alpha
 
 
 @pytest.mark.parametrize(
