@@ -1,0 +1,85 @@
+"""`heundisk verify`: methods, paper, and the summary; exit status 0 only when all hold."""
+
+import json
+
+import mpmath
+import pytest
+
+from heundisk.cli import main
+
+
+def test_verify_methods_passes_and_reports_per_point(capsys):
+    code = main(
+        [
+            "verify",
+            "methods",
+            "--disk",
+            "hoop",
+            "--theta",
+            "0.1,pi/2",
+            "--dps",
+            "25",
+            "--format",
+            "json",
+        ]
+    )
+    doc = json.loads(capsys.readouterr().out)
+    assert code == 0
+    assert doc["meta"]["ok"] is True and doc["meta"]["min_digits"] == 25
+    assert [r["digits"] for r in doc["rows"]] == ["25", "25"]
+    assert {"b_heun", "b_hypergeometric", "b_ode"} <= set(doc["rows"][0])
+
+
+def test_verify_methods_exits_1_when_a_method_is_off(capsys, monkeypatch):
+    import heundisk.solve as front
+
+    real = front._basis_method
+
+    def skewed(name):
+        fn = real(name)
+        if name != "heun":
+            return fn
+        return lambda *a, **k: [(b * (1 + mpmath.mpf(10) ** -12), db) for b, db in fn(*a, **k)]
+
+    monkeypatch.setattr(front, "_basis_method", skewed)
+    code = main(["verify", "methods", "--disk", "thin", "--theta", "1", "--dps", "20"])
+    out = capsys.readouterr().out
+    assert code == 1
+    assert out.splitlines()[-1].endswith("| 12 |")
+
+
+def test_table_method_all_exits_1_on_disagreement(capsys, monkeypatch):
+    import heundisk.solve as front
+
+    real = front._basis_method
+
+    def skewed(name):
+        fn = real(name)
+        if name != "hypergeometric":
+            return fn
+        return lambda *a, **k: [(b, db * (1 + mpmath.mpf(10) ** -8)) for b, db in fn(*a, **k)]
+
+    monkeypatch.setattr(front, "_basis_method", skewed)
+    code = main(["table", "--method", "all", "--theta", "1", "--dps", "16"])
+    captured = capsys.readouterr()
+    assert code == 1
+    assert "methods disagree beyond --dps" in captured.err
+    assert captured.out.splitlines()[1].endswith(",8")
+
+
+def test_verify_paper_json(capsys):
+    code = main(["verify", "paper", "--format", "json"])
+    entries = json.loads(capsys.readouterr().out)
+    assert code == 0
+    rows = entries if isinstance(entries, list) else entries["entries"]
+    status = {e["label"]: e["status"] for e in rows}
+    assert status["(19)"] == "typo" and status["(21)"] == "verified"
+
+
+@pytest.mark.slow
+def test_verify_alone_prints_a_summary_of_both(capsys):
+    code = main(["verify", "--disk", "euler-toy", "--theta", "1e-3,pi/6,pi/2", "--dps", "30"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "| paper: printed equations vs derivation | 44 verified, 2 typo, 0 wrong" in out
+    assert "at least 30 of 30 digits agree | yes |" in out
