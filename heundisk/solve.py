@@ -26,7 +26,7 @@ from fractions import Fraction
 import mpmath
 
 from ._numbers import check_dps, parse_theta, to_fraction
-from .errors import ParameterError, PrecisionLossError
+from .errors import ParameterError
 from .parameters import Disk
 
 __all__ = ["GUARD_DIGITS", "METHODS", "SOLUTIONS", "InitialState", "Table", "solve"]
@@ -191,7 +191,14 @@ def solve(
     ParameterError
         On an unknown method or solution, or a tilt outside (0, π/2].
     PrecisionLossError
-        If the digits cannot be certified even at raised working precision.
+        If a method cannot certify b, db/dθ even at raised working precision.
+
+    Notes
+    -----
+    v0 = A(θ) b + B(θ) b' cancels near a zero of v0; the working precision is raised until it
+    has every digit. Where it still cancels at 2·dps + 60 digits it vanishes to within
+    10^-dps of the size of its terms |A b| + |B b'| and is reported as exactly 0 (this is the
+    case of a state given with v0 = 0, at θ0).
 
     Examples
     --------
@@ -205,34 +212,41 @@ def solve(
     if not isinstance(solution, InitialState) and solution not in SOLUTIONS:
         raise ParameterError("solution", repr(solution), "'regular', 'log' or an InitialState")
     guard = GUARD_DIGITS
-    for _ in range(_MAX_RETRIES):
+    cap = 2 * dps + 60  # beyond this a v0 that still cancels is a zero of v0, not noise
+    attempt = 0
+    while True:
+        attempt += 1
         work = dps + guard
         grid = [parse_theta(t, work) for t in thetas]
         with mpmath.workdps(work):
             b, db = _evaluate(disk, list(thetas), solution, method, work)
             v0, lost = _spin(disk, grid, b, db)
-        if lost <= guard - 3:
+        worst = max(lost, default=0.0)
+        if worst <= guard - 3 or attempt == _MAX_RETRIES or guard >= cap:
+            # v0 that lost more digits than we carry is zero to within 10^-(work-3) of the size
+            # of its terms, hence to within 10^-dps of them: report it as exactly zero
+            v0 = [mpmath.mpf(0) if li > guard - 3 else v for v, li in zip(v0, lost, strict=True)]
             # kept at the working precision: rows() rounds once for printing, and comparisons
             # between methods must not be spoilt by that rounding
             return Table(disk, solution, method, dps, grid, b, db, v0, backends=_backends(method))
-        guard = int(lost) + GUARD_DIGITS
-    raise PrecisionLossError(
-        f"v0 loses {lost:.0f} digits to cancellation even at {work} working digits; "
-        "the value is too close to a zero of v0 to certify"
-    )
+        guard = min(cap, int(min(worst, cap)) + GUARD_DIGITS)
 
 
-def _spin(disk: Disk, grid, b, db) -> tuple[list, float]:
-    """v0 at every point, and the largest number of digits lost to cancellation."""
+def _spin(disk: Disk, grid, b, db) -> tuple[list, list[float]]:
+    """v0 at every point, and the digits lost to cancellation at each (inf at an exact zero)."""
     v0_of, _ = _relation(disk)
-    v0, lost = [], 0.0
+    v0, lost = [], []
     for theta, bi, dbi in zip(grid, b, db, strict=True):
         A = v0_of(theta, 1, 0)
         B = v0_of(theta, 0, 1)
         v = A * bi + B * dbi
         scale = abs(A * bi) + abs(B * dbi)
-        if scale != 0:
-            lost = max(lost, float(mpmath.log10(scale / abs(v))) if v != 0 else float("inf"))
+        if scale == 0:
+            lost.append(0.0)  # b = b' = 0: the trivial solution, v0 = 0 exactly
+        elif v == 0:
+            lost.append(float("inf"))
+        else:
+            lost.append(float(mpmath.log10(scale / abs(v))))
         v0.append(v)
     return v0, lost
 

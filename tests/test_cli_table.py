@@ -171,3 +171,31 @@ def test_console_script_and_module_agree():
         check=True,
     )
     assert a.stdout == b.stdout
+
+
+def test_a_state_with_zero_spin_prints_zero_spin_at_theta0(capsys):
+    # v0 = 0 at theta0 is an exact zero of v0: it cancels at any precision, and must print as 0
+    for method in ("heun", "hypergeometric", "ode"):
+        code, out, _ = table(
+            capsys,
+            "--theta0",
+            "1",
+            "--b0",
+            "1",
+            "--v0",
+            "0",
+            "--theta",
+            "0.5,1",
+            "--method",
+            method,
+        )
+        assert code == 0
+        rows = parse_csv(out)
+        assert mpmath.mpf(rows[1]["v0"]) == 0 and mpmath.mpf(rows[1]["b"]) == 1
+        assert mpmath.mpf(rows[0]["v0"]) != 0
+
+
+def test_the_trivial_state_is_zero_everywhere(capsys):
+    code, out, _ = table(capsys, "--theta0", "1", "--b0", "0", "--v0", "0", "--theta", "0.5,1.5")
+    assert code == 0
+    assert all(float(r[k]) == 0 for r in parse_csv(out) for k in ("b", "db_dtheta", "v0"))
