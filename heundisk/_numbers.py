@@ -8,6 +8,7 @@ pass a string to mean a decimal.
 from __future__ import annotations
 
 import math
+import re
 from decimal import Decimal
 from fractions import Fraction
 from numbers import Rational
@@ -76,12 +77,31 @@ def to_fraction(value: object, name: str) -> Fraction:
         return Fraction(int(mpmath.sign(value)) * int(man)) * Fraction(2) ** int(exp)
     if isinstance(value, str):
         text = value.strip().replace(" ", "")
+        _check_size(text, name)
         try:
             result = Fraction(text)
         except (ValueError, ZeroDivisionError):
             raise ParameterError(name, repr(value), "a finite real number") from None
         return result
     raise ParameterError(name, repr(value), "a finite real number")
+
+
+_EXPONENT = re.compile(r"[eE]([+-]?\d+)")
+MAX_EXPONENT = 1000
+MAX_LENGTH = 2000
+
+
+def _check_size(text: str, name: str) -> None:
+    """Refuse numerals that would take minutes to read exactly (1e999999999 is 10^999999999)."""
+    if len(text) > MAX_LENGTH:
+        raise ParameterError(
+            name, text[:20] + "...", f"a numeral of at most {MAX_LENGTH} characters"
+        )
+    for m in _EXPONENT.finditer(text):
+        if abs(int(m.group(1))) > MAX_EXPONENT:
+            raise ParameterError(
+                name, text, f"a number with a decimal exponent in [-{MAX_EXPONENT}, {MAX_EXPONENT}]"
+            )
 
 
 def check_dps(dps: object, name: str = "dps") -> int:
@@ -155,6 +175,7 @@ def _eval_expr(text: str) -> mpmath.mpf:
 
 
 def _literal(text: str) -> mpmath.mpf:
+    _check_size(text, "theta")
     q = Fraction(text)
     return mpmath.mpf(q.numerator) / q.denominator
 
@@ -207,7 +228,9 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
             text = value.strip()
             try:
                 theta = _eval_expr(text)
-            except (ValueError, SyntaxError, ZeroDivisionError, TypeError):
+            except ParameterError as exc:
+                raise ParameterError(name, exc.value, exc.allowed) from None
+            except (ValueError, SyntaxError, ZeroDivisionError, TypeError, RecursionError):
                 raise ParameterError(name, text, "a number or an expression in pi") from None
         elif isinstance(value, mpmath.mpf):
             theta = +value

@@ -12,7 +12,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from . import __version__
-from .errors import HeundiskError
+from .errors import HeundiskError, ParameterError
 from .output import FORMATS, render
 
 __all__ = ["build_parser", "main"]
@@ -82,8 +82,29 @@ def _add_solution_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--v0", default=None, help="spin dpsi/dt at theta0")
 
 
+def _as_option(exc: ParameterError) -> ParameterError:
+    """The same error, naming the command-line option instead of the Python parameter."""
+    options = {
+        "alpha": "--alpha",
+        "beta": "--beta",
+        "e": "--e",
+        "disk": "--disk",
+        "theta0": "--theta0",
+        "b0": "--b0",
+        "v0": "--v0",
+        "theta": "--theta",
+    }
+    return ParameterError(options.get(exc.name, exc.name), exc.value, exc.allowed)
+
+
 def _disk_from_args(args: argparse.Namespace):
-    from .errors import ParameterError
+    try:
+        return _disk_from_args_inner(args)
+    except ParameterError as exc:
+        raise _as_option(exc) from None
+
+
+def _disk_from_args_inner(args: argparse.Namespace):
     from .parameters import Disk
 
     if args.disk is not None:
@@ -118,7 +139,13 @@ def _opt(text: str, option: str):
 
 
 def _solution_from_args(args: argparse.Namespace):
-    from .errors import ParameterError
+    try:
+        return _solution_from_args_inner(args)
+    except ParameterError as exc:
+        raise _as_option(exc) from None
+
+
+def _solution_from_args_inner(args: argparse.Namespace):
     from .solve import InitialState
 
     state = {"--theta0": args.theta0, "--b0": args.b0, "--v0": args.v0}
@@ -360,6 +387,10 @@ def _cmd_verify_all(args: argparse.Namespace) -> int:
     from ._numbers import check_dps
 
     dps = check_dps(args.dps, "--dps")
+    if args.format != "markdown":
+        raise ParameterError(
+            "--format", args.format, "markdown for the summary (verify paper/methods take json)"
+        )
     from .equations.paper import STATUSES, check_paper
 
     entries = check_paper(max(dps, 50))
@@ -450,8 +481,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         return int(args.handler(args))
-    except HeundiskError as exc:
+    except ParameterError as exc:
         print(f"heundisk: error: {exc}", file=sys.stderr)
         return 2
+    except HeundiskError as exc:  # a computation that could not certify its result
+        print(f"heundisk: error: {exc}", file=sys.stderr)
+        return 1
     except BrokenPipeError:  # `heundisk table ... | head` is normal use
         return 0

@@ -66,6 +66,11 @@ def _radius(c) -> float:
     return min(x, math.pi - x)
 
 
+THETA_MIN = mpmath.mpf("1e-20")
+"""Smallest tilt the ODE path accepts: integrating towards θ = 0 costs about 4·log10(θ0/θ) more
+digits and a step per halving of θ; below this use the heun or hypergeometric method."""
+
+
 def evaluate(
     disk: Disk,
     thetas: Sequence[object],
@@ -74,28 +79,35 @@ def evaluate(
     v00: object,
     *,
     dps: int = 30,
-) -> tuple[list[mpmath.mpf], list[mpmath.mpf]]:
-    r"""b and db/dθ at every tilt, from b(θ0) = b0, v0(θ0) = v00, at `dps` digits.
+    initial_digits: int | None = None,
+) -> tuple[list[mpmath.mpf], list[mpmath.mpf], list[mpmath.mpf]]:
+    r"""b, db/dθ and v0 at every tilt, from b(θ0) = b0, v0(θ0) = v00, at `dps` digits.
 
     Parameters
     ----------
     disk : Disk
     thetas : sequence of str, number or mpf
-        Tilts in (0, π/2], on either side of `theta0`.
+        Tilts in [1e-20, π/2], on either side of `theta0`.
     theta0 : str, number or mpf
-        Where the state is given.
-    b0, v00 : number, str or mpf
-        Precession rate b = dφ/dt and spin v0 = dψ/dt at `theta0`.
+        Where the state is given (read at the integrator's own precision).
+    b0, v00 : number, str, Fraction or mpf
+        Precession rate b = dφ/dt and spin v0 = dψ/dt at `theta0`, taken as exact.
     dps : int
         Digits wanted; every returned digit is certified by the balls (else raises).
+    initial_digits : int, optional
+        If the state is itself a computed value correct to this many digits, its error enters the
+        balls, so that its amplification (towards θ = 0 the logarithmic mode grows like θ⁻² in b
+        and θ⁻³ in db/dθ) is seen rather than assumed.
 
     Returns
     -------
-    (list of mpf, list of mpf)
-        b and db/dθ (the latter from the right-hand side at the computed (b, v0)).
+    (list of mpf, list of mpf, list of mpf)
+        b, db/dθ (from the right-hand side at the computed (b, v0)) and v0, integrated together.
 
     Raises
     ------
+    ParameterError
+        For a tilt below :data:`THETA_MIN`.
     PrecisionLossError
         If the balls stay wider than 10^-dps relative after raising the precision twice.
 
@@ -103,45 +115,77 @@ def evaluate(
     --------
     Integrate forward from 0.4 to 1.2, then back from the state reached: b0 = 1 comes back.
 
-    >>> from heundisk.equations._numeric import v0_from_db_mp
     >>> disk = Disk.euler_toy()
-    >>> (b1,), (db1,) = evaluate(disk, ["1.2"], "0.4", 1, "0.5", dps=30)
-    >>> with mpmath.workdps(30):
-    ...     v1 = v0_from_db_mp(mpmath.mpf("1.2"), b1, db1, *(mpmath.mpf(q.numerator) / q.denominator
-    ...                        for q in (disk.alpha, disk.beta, disk.e)))
-    >>> (b0,), _ = evaluate(disk, ["0.4"], "1.2", b1, v1, dps=30)
-    >>> abs(b0 - 1) < mpmath.mpf(10) ** -28
-    True
+    >>> (b1,), _, (v1,) = evaluate(disk, ["1.2"], "0.4", 1, "0.5", dps=30)
+    >>> (b0,), _, (v0,) = evaluate(disk, ["0.4"], "1.2", b1, v1, dps=30)
+    >>> abs(b0 - 1) < mpmath.mpf(10) ** -28, abs(v0 - mpmath.mpf("0.5")) < mpmath.mpf(10) ** -28
+    (True, True)
     """
+    import flint
+
     from .equations._numeric import theta_rhs_arb
     from .taylor import taylor_solve
 
     check_dps(dps)
-    lowest = min(float(parse_theta(t, 20)) for t in thetas) if thetas else 1.0
-    start = float(parse_theta(theta0, 20, "theta0"))
-    growth = max(0.0, 2 * math.log10(start / lowest)) if lowest < start else 0.0
+    if not thetas:
+        return [], [], []
+    with mpmath.workdps(20):
+        lowest = min(parse_theta(t, 20) for t in thetas)
+        if lowest < THETA_MIN:
+            raise ParameterError(
+                "theta", mpmath.nstr(lowest, 5), "theta >= 1e-20 with the ode method (use heun)"
+            )
+        start = parse_theta(theta0, 20, "theta0")
+        # an error at theta0 grows towards 0 like (theta0/theta)^3 in db/dtheta (b2' ~ theta^-3
+        # against b1' ~ theta^0 or theta); one more power as margin
+        growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
     extra = math.ceil(growth) + 8
     for _ in range(3):
         work = dps + extra
         with flint_context(work), mpmath.workdps(work):
             x0 = arb_from_mpf(parse_theta(theta0, work, "theta0"))
             targets = [arb_from_mpf(parse_theta(t, work)) for t in thetas]
-            y0 = [arb_from_mpf(_exact(b0, "b0")), arb_from_mpf(_exact(v00, "v00"))]
+            y0 = [_ball(b0, "b0", initial_digits), _ball(v00, "v00", initial_digits)]
             ys = taylor_solve(_matrix(disk), x0, y0, targets, _radius, digits=work)
             a, bt, e = _params_arb(disk)
-            bs, dbs, ok = [], [], True
+            size = max(1, (a + bt + e + 1) ** 2 / (bt * e**2 + 4 * a * (bt + 1)))
+            bs, dbs, vs, ok = [], [], [], True
             for x, (b, v) in zip(targets, ys, strict=True):
-                db = theta_rhs_arb(x, b, v, a, bt, e)[0]
-                ok = ok and all(_good(z, dps) for z in (b, db))
+                # db/dθ = m_b b + m_v v; where the two cancel exactly (at a state's own θ0 with
+                # a zero slope) the ball only ever shrinks around 0: that is a zero of db/dθ
+                m_b = theta_rhs_arb(x, 1, 0, a, bt, e)[0]
+                m_v = theta_rhs_arb(x, 0, 1, a, bt, e)[0]
+                db = m_b * b + m_v * v
+                # the size of the terms inside m_b, m_v (they are ratios of polynomials in
+                # α, β, e of this size over D tan θ, D sin θ), for an exact zero of db/dθ that
+                # comes out of cancelling terms as a ball around 0 at every precision
+                scale = ((abs(b) + abs(v)) * size / x.sin()).upper()
+                if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
+                    db = flint.arb(0)
+                ok = ok and all(_good(z, dps) for z in (b, db, v))
                 bs.append(b)
                 dbs.append(db)
+                vs.append(v)
         if ok:
             with mpmath.workdps(dps):
-                return [+arb_to_mpf(z) for z in bs], [+arb_to_mpf(z) for z in dbs]
+                return tuple([+arb_to_mpf(z) for z in col] for col in (bs, dbs, vs))
         extra = extra * 2 + 10
     raise PrecisionLossError(
         f"the Taylor integration could not certify {dps} digits (tried {work} working digits)"
     )
+
+
+def _ball(x: object, name: str, digits: int | None):
+    """x as an arb: exact for numbers and strings, with a relative radius 10^-digits if given."""
+    import flint
+
+    from ._flint import arb_from_mpf
+    from ._numbers import to_fraction
+
+    z = arb_from_mpf(x if isinstance(x, mpmath.mpf) else to_fraction(x, name))
+    if digits is not None:
+        z = z + flint.arb(0, abs(z).upper() * flint.arb(10) ** (-digits))
+    return z
 
 
 def _good(z, dps: int) -> bool:
@@ -152,15 +196,6 @@ def _good(z, dps: int) -> bool:
     if z.contains(0):
         return False
     return z.rel_accuracy_bits() >= math.ceil(dps * math.log2(10)) + 1 and flint.arb(z).is_finite()
-
-
-def _exact(x: object, name: str) -> mpmath.mpf:
-    if isinstance(x, mpmath.mpf):
-        return x
-    from ._numbers import to_fraction
-
-    q = to_fraction(x, name)
-    return mpmath.mpf(q.numerator) / q.denominator
 
 
 def evaluate_float64(
@@ -242,7 +277,7 @@ def evaluate_float64(
 
 def seed(
     disk: Disk, solution: str, *, dps: int, down_to: object | None = None
-) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf]:
+) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf, int]:
     """Initial state (θs, b, v0) of b1 or b2 at θs = π/4, from the hypergeometric form.
 
     The ODE path needs a starting point for the canonical solutions, which are defined by their
@@ -250,12 +285,13 @@ def seed(
     well-conditioned tilt, and everything else from integration.
 
     If the integration will go down to ``down_to`` < θs, an error of the seed grows there like
-    (θs/down_to)² relative to b1 (the logarithmic mode takes over), so the seed is computed with
-    that many more digits.
+    (θs/down_to)² in b and (θs/down_to)³ in db/dθ, relative to b1 (the logarithmic mode takes
+    over), so the seed is computed with that many more digits; :func:`evaluate` is told how many
+    (``initial_digits``), so that its balls carry the seed's error too.
 
     Examples
     --------
-    >>> th, b, v0 = seed(Disk.thin(), "regular", dps=20)
+    >>> th, b, v0, digits = seed(Disk.thin(), "regular", dps=20)
     >>> mpmath.nstr(th, 10)
     '0.7853981634'
     """
@@ -266,15 +302,16 @@ def seed(
         raise ParameterError("solution", repr(solution), "'regular' or 'log'")
     fn = regular_solution if solution == "regular" else log_solution
     if down_to is not None:
-        low = float(parse_theta(down_to, 20, "down_to"))
-        dps += max(0, math.ceil(2 * math.log10(math.pi / 4 / low))) + 5
+        with mpmath.workdps(20):
+            low = parse_theta(down_to, 20, "down_to")
+            dps += max(0, math.ceil(4 * float(mpmath.log10(mpmath.pi / 4 / low)))) + 5
     with mpmath.workdps(dps):
         theta = parse_theta(SEED_THETA, dps)
         b, db = fn(disk, theta, dps=dps)
         a, bt, e = (
             mpmath.mpf(q.numerator) / q.denominator for q in (disk.alpha, disk.beta, disk.e)
         )
-        return theta, b, v0_from_db_mp(theta, b, db, a, bt, e)
+        return theta, b, v0_from_db_mp(theta, b, db, a, bt, e), dps
 
 
 @dataclass

@@ -19,12 +19,14 @@ condition number is known and the working precision is raised until ``v0`` too h
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
 import mpmath
 
+from ._flint import arb_from_mpf, arb_to_mpf, flint_context
 from ._numbers import check_dps, parse_theta, to_fraction
 from .errors import ParameterError
 from .parameters import Disk
@@ -96,18 +98,47 @@ def _mpf(q: Fraction) -> mpmath.mpf:
     return mpmath.mpf(q.numerator) / q.denominator
 
 
-def _relation(disk: Disk) -> tuple[Callable, Callable]:
+def _params_arb(disk: Disk):
+    import flint
+
+    return tuple(flint.arb(q.numerator) / q.denominator for q in (disk.alpha, disk.beta, disk.e))
+
+
+def _digits_of(z) -> float:
+    """Correct decimal digits of a ball relative to its midpoint (inf if exact, 0 if it holds 0)."""
+    if z.rad() == 0:
+        return math.inf
+    if z.contains(0):
+        return 0.0
+    return z.rel_accuracy_bits() / math.log2(10)
+
+
+def _relation_ball(
+    name: str, disk: Disk, theta: mpmath.mpf, x, y, work: int, rel_digits: float | None = None
+):
+    """The generated relation `name` (v0_from_db or db_from_v0) in ball arithmetic.
+
+    The relation is linear, c1(θ) x + c2(θ) y, with coefficients that cancel internally for some
+    disks (for β = 2α, e = 0 the coefficient of b in v0 vanishes identically): the balls see
+    that, the mpmath version would return its rounding noise as digits. x and y are correct to
+    `rel_digits` digits (exact if None).
+    """
+    import flint
+
     from .equations import _numeric
 
-    def v0_of(theta, b, db):
-        a, bt, e = _mpf(disk.alpha), _mpf(disk.beta), _mpf(disk.e)
-        return _numeric.v0_from_db_mp(theta, b, db, a, bt, e)
-
-    def db_of(theta, b, v0):
-        a, bt, e = _mpf(disk.alpha), _mpf(disk.beta), _mpf(disk.e)
-        return _numeric.db_from_v0_mp(theta, b, v0, a, bt, e)
-
-    return v0_of, db_of
+    fn = getattr(_numeric, name + "_arb")
+    with flint_context(work):
+        th = arb_from_mpf(theta)
+        a, bt, e = _params_arb(disk)
+        xb, yb = arb_from_mpf(x), arb_from_mpf(y)
+        c1 = fn(th, 1, 0, a, bt, e)
+        c2 = fn(th, 0, 1, a, bt, e)
+        z = c1 * xb + c2 * yb
+        if rel_digits is not None:
+            err = (abs(c1) * abs(xb) + abs(c2) * abs(yb)) * flint.arb(10) ** -rel_digits
+            z += flint.arb(0, err.upper())
+        return z
 
 
 def _basis_method(name: str) -> Callable:
@@ -124,38 +155,62 @@ def _evaluate(
     solution: str | InitialState,
     method: str,
     work: int,
-) -> tuple[list, list]:
-    """b and db/dθ at every tilt, correct to `work` digits (the methods certify them).
+) -> tuple[list, list, list | None, list[tuple[float, float]]]:
+    """b, db/dθ (and v0 for the ode method) at every tilt, with the digits each lost.
 
-    The tilts go to the methods as given (strings stay strings), so that each reads them at its
-    own working precision: π/2 rounded at our precision may exceed π/2 at theirs.
+    The methods certify their values to `work` digits relative to their inputs; what they cannot
+    see is cancellation in p b1 + q b2 when a particular solution is near a zero of b or db/dθ,
+    which is measured here. The tilts go to the methods as given (strings stay strings), so that
+    each reads them at its own working precision: π/2 rounded at ours may exceed π/2 at theirs.
     """
-    _, db_of = _relation(disk)
+    none = [(0.0, 0.0)] * len(thetas)
     if method == "ode":
         from . import integrate
 
         if isinstance(solution, InitialState):
-            theta0 = parse_theta(solution.theta0, work, "theta0")
-            b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
+            b, db, v0 = integrate.evaluate(
+                disk, thetas, solution.theta0, solution.b0, solution.v0, dps=work
+            )
         else:
             lowest = min(thetas, key=lambda t: parse_theta(t, 20))
-            theta0, b0, v00 = integrate.seed(disk, solution, dps=work, down_to=lowest)
-        return integrate.evaluate(disk, thetas, theta0, b0, v00, dps=work)
+            theta0, b0, v00, digits = integrate.seed(disk, solution, dps=work, down_to=lowest)
+            b, db, v0 = integrate.evaluate(
+                disk, thetas, theta0, b0, v00, dps=work, initial_digits=digits - 3
+            )
+        return b, db, v0, none
 
     evaluate = _basis_method(method)
-    if isinstance(solution, InitialState):
-        theta0 = parse_theta(solution.theta0, work, "theta0")
-        b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
-        db0 = db_of(theta0, b0, v00)
-        ((y1, dy1),) = evaluate(disk, [theta0], 1, 0, dps=work)
-        ((y2, dy2),) = evaluate(disk, [theta0], 0, 1, dps=work)
-        det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
-        p = (b0 * dy2 - y2 * db0) / det
-        q = (y1 * db0 - b0 * dy1) / det
-    else:
+    if not isinstance(solution, InitialState):
         p, q = (1, 0) if solution == "regular" else (0, 1)
-    values = evaluate(disk, thetas, p, q, dps=work)
-    return [v[0] for v in values], [v[1] for v in values]
+        values = evaluate(disk, thetas, p, q, dps=work)
+        return [v[0] for v in values], [v[1] for v in values], None, none
+
+    theta0 = parse_theta(solution.theta0, work, "theta0")
+    b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
+    db0 = arb_to_mpf(_relation_ball("db_from_v0", disk, theta0, b0, v00, work))
+    pts = [solution.theta0, *thetas]
+    basis1 = evaluate(disk, pts, 1, 0, dps=work)
+    basis2 = evaluate(disk, pts, 0, 1, dps=work)
+    (y1, dy1), (y2, dy2) = basis1[0], basis2[0]
+    det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
+    p = (b0 * dy2 - y2 * db0) / det
+    q = (y1 * db0 - b0 * dy1) / det
+    b, db, lost = [], [], []
+    for (u1, du1), (u2, du2) in zip(basis1[1:], basis2[1:], strict=True):
+        bi, dbi = p * u1 + q * u2, p * du1 + q * du2
+        lost.append((_lost(bi, abs(p * u1) + abs(q * u2)), _lost(dbi, abs(p * du1) + abs(q * du2))))
+        b.append(bi)
+        db.append(dbi)
+    return b, db, None, lost
+
+
+def _lost(value, scale) -> float:
+    """Digits lost to cancellation when `value` is a sum of terms of total size `scale`."""
+    if scale == 0:
+        return 0.0
+    if value == 0:
+        return math.inf
+    return max(0.0, float(mpmath.log10(scale / abs(value))))
 
 
 def solve(
@@ -212,43 +267,48 @@ def solve(
     if not isinstance(solution, InitialState) and solution not in SOLUTIONS:
         raise ParameterError("solution", repr(solution), "'regular', 'log' or an InitialState")
     guard = GUARD_DIGITS
-    cap = 2 * dps + 60  # beyond this a v0 that still cancels is a zero of v0, not noise
+    cap = 2 * dps + 60  # beyond this a value that still cancels is a zero, not noise
     attempt = 0
     while True:
         attempt += 1
         work = dps + guard
         grid = [parse_theta(t, work) for t in thetas]
         with mpmath.workdps(work):
-            b, db = _evaluate(disk, list(thetas), solution, method, work)
-            v0, lost = _spin(disk, grid, b, db)
-        worst = max(lost, default=0.0)
+            b, db, v0, lost = _evaluate(disk, list(thetas), solution, method, work)
+            if v0 is None:
+                v0, lost_v = _spin(disk, grid, b, db, work, lost)
+            else:
+                lost_v = [0.0] * len(grid)  # the integrator's own v0, certified by its balls
+        worst = max([x for pair in lost for x in pair] + lost_v, default=0.0)
         if worst <= guard - 3 or attempt == _MAX_RETRIES or guard >= cap:
-            # v0 that lost more digits than we carry is zero to within 10^-(work-3) of the size
-            # of its terms, hence to within 10^-dps of them: report it as exactly zero
-            v0 = [mpmath.mpf(0) if li > guard - 3 else v for v, li in zip(v0, lost, strict=True)]
+            # a value that lost more digits than we carry is zero to within 10^-(work-3) of the
+            # size of its terms, hence to within 10^-dps of them: it is reported as exactly 0
+            limit = guard - 3
+            b = _zeroed(b, [lb for lb, _ in lost], limit)
+            db = _zeroed(db, [ld for _, ld in lost], limit)
+            v0 = _zeroed(v0, lost_v, limit)
             # kept at the working precision: rows() rounds once for printing, and comparisons
             # between methods must not be spoilt by that rounding
             return Table(disk, solution, method, dps, grid, b, db, v0, backends=_backends(method))
         guard = min(cap, int(min(worst, cap)) + GUARD_DIGITS)
 
 
-def _spin(disk: Disk, grid, b, db) -> tuple[list, list[float]]:
-    """v0 at every point, and the digits lost to cancellation at each (inf at an exact zero)."""
-    v0_of, _ = _relation(disk)
-    v0, lost = [], []
-    for theta, bi, dbi in zip(grid, b, db, strict=True):
-        A = v0_of(theta, 1, 0)
-        B = v0_of(theta, 0, 1)
-        v = A * bi + B * dbi
-        scale = abs(A * bi) + abs(B * dbi)
-        if scale == 0:
-            lost.append(0.0)  # b = b' = 0: the trivial solution, v0 = 0 exactly
-        elif v == 0:
-            lost.append(float("inf"))
-        else:
-            lost.append(float(mpmath.log10(scale / abs(v))))
-        v0.append(v)
-    return v0, lost
+def _zeroed(values: list, lost: list[float], limit: float) -> list:
+    return [mpmath.mpf(0) if li > limit else x for x, li in zip(values, lost, strict=True)]
+
+
+def _spin(disk: Disk, grid, b, db, work: int, lost) -> tuple[list, list[float]]:
+    """v0 from the linear relation, in balls, and the digits it lost at each point."""
+    v0, out = [], []
+    for theta, bi, dbi, (lb, ld) in zip(grid, b, db, lost, strict=True):
+        z = _relation_ball("v0_from_db", disk, theta, bi, dbi, work + 10, work - max(lb, ld) - 1)
+        if bi == 0 and dbi == 0:
+            v0.append(mpmath.mpf(0))  # the trivial solution
+            out.append(0.0)
+            continue
+        v0.append(arb_to_mpf(z))
+        out.append(max(0.0, work - _digits_of(z)))
+    return v0, out
 
 
 def _backends(method: str) -> dict[str, str]:

@@ -69,9 +69,10 @@ def test_table_method_all_exits_1_on_disagreement(capsys, monkeypatch):
 
 def test_verify_paper_json(capsys):
     code = main(["verify", "paper", "--format", "json"])
-    entries = json.loads(capsys.readouterr().out)
+    doc = json.loads(capsys.readouterr().out)
     assert code == 0
-    rows = entries if isinstance(entries, list) else entries["entries"]
+    assert doc["meta"]["statuses"] == {"verified": 44, "typo": 2, "wrong": 0}
+    rows = doc["entries"]
     status = {e["label"]: e["status"] for e in rows}
     assert status["(19)"] == "typo" and status["(21)"] == "verified"
 

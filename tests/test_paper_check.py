@@ -56,7 +56,7 @@ def test_frobenius_coefficients_follow_the_recurrence_of_the_brief():
 
 def test_render_json_and_markdown():
     entries = [paper.check_entry("(21)", dps=25), paper.check_entry("(19)", dps=25)]
-    doc = json.loads(paper.render_paper_report(entries, "json"))
+    doc = json.loads(paper.render_paper_report(entries, "json"))["entries"]
     assert [d["status"] for d in doc] == ["verified", "typo"]
     md = paper.render_paper_report(entries)
     assert "## Corrections" in md and "(19)" in md
@@ -72,7 +72,7 @@ def test_full_paper_check_statuses_timing_and_committed_document(capsys):
     t0 = time.perf_counter()
     assert main(["verify", "paper", "--format", "json"]) == 0
     elapsed = time.perf_counter() - t0
-    doc = json.loads(capsys.readouterr().out)
+    doc = json.loads(capsys.readouterr().out)["entries"]
     assert elapsed < 60
     assert all(d["status"] in paper.STATUSES for d in doc)
     labels = {d["label"] for d in doc}

@@ -43,7 +43,7 @@ def test_taylor_integrator_reproduces_closed_form_at_50_digits(disk):
         b0, db0 = closed_b1(disk, theta0, dps)
         v00 = v0_from_db_mp(theta0, b0, db0, *params(disk))
     thetas = {"0.05": "0.05", "pi/6": mpmath.pi / 6, "1.3": "1.3", "pi/2": mpmath.pi / 2}
-    b, db = evaluate(disk, list(thetas.values()), theta0, b0, v00, dps=dps)
+    b, db, _ = evaluate(disk, list(thetas.values()), theta0, b0, v00, dps=dps)
     for value, bi, dbi in zip(thetas.values(), b, db, strict=True):
         with mpmath.workdps(dps + 10):
             ref, dref = closed_b1(disk, mpmath.mpf(value), dps)

@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from heundisk import Disk, HeundiskError
+from heundisk import Disk, PrecisionLossError
 from heundisk.solve import InitialState
 from heundisk.verify import check_methods, compare_methods
 
@@ -98,9 +98,9 @@ def physical_disks(draw):
 def test_random_disks_and_states_agree_or_raise(disk, theta, theta0, b0, v0):
     state = InitialState(theta0, b0, v0)
     try:
-        report = check_methods(disk, [theta, "pi/2"], solution=state, dps=20)
-    except HeundiskError:
-        return  # a clear refusal is allowed; a wrong number is not
-    assert report.ok
+        report = compare_methods(disk, [theta, "pi/2"], solution=state, dps=20)
+    except PrecisionLossError:
+        return  # a clear refusal to certify is allowed; a disagreement is not
+    assert report.ok, report.digits
     with mpmath.workdps(30):
         assert all(mpmath.isfinite(x) for x in report.tables["heun"].b)

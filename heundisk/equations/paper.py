@@ -1098,7 +1098,17 @@ def render_paper_report(entries: list[PaperEntry], fmt: str = "markdown") -> str
     | (5) | verified | `\dot\theta = a` | definition |  |
     """
     if fmt == "json":
-        return json.dumps([asdict(x) for x in entries], indent=2, ensure_ascii=False) + "\n"
+        from .. import __version__
+
+        doc = {
+            "meta": {
+                "version": __version__,
+                "source": "Cendra & Díaz, Regul. Chaotic Dyn. 12 (2007)",
+                "statuses": {s: sum(e.status == s for e in entries) for s in STATUSES},
+            },
+            "entries": [asdict(x) for x in entries],
+        }
+        return json.dumps(doc, indent=2, ensure_ascii=False) + "\n"
     if fmt != "markdown":
         raise ParameterError("fmt", fmt, "one of 'markdown', 'json'")
     lines = [
