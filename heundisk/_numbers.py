@@ -222,8 +222,9 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
     heundisk.errors.ParameterError: theta must satisfy 0 < theta <= pi/2, got 2.0
     """
     check_dps(dps)
-    # read with guard digits: "24*pi/48" must not land one rounding above pi/2
-    with mpmath.workdps(dps + 20):
+    # read with guard digits ("24*pi/48" must not land one rounding above pi/2), and strings at
+    # 320 digits at least, so that whether "pi/2 + 1e-45" is in range does not depend on dps
+    with mpmath.workdps(max(dps + 20, 320) if isinstance(value, str) else dps + 20):
         if isinstance(value, str):
             text = value.strip()
             try:
@@ -241,7 +242,7 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
             raise ParameterError(name, value, "a finite real number")
         half_pi = mpmath.pi / 2
         if theta > half_pi:
-            if isinstance(value, str) and theta - half_pi <= mpmath.mpf(10) ** -(dps + 15):
+            if isinstance(value, str) and _rounding_excess(text, max(dps + 20, 320)):
                 theta = half_pi  # an expression equal to pi/2, up to the rounding of its terms
             elif isinstance(value, mpmath.mpf | float) and _within_ulp(value, half_pi):
                 theta = half_pi  # pi/2 rounded up at the precision it was made with
@@ -249,6 +250,20 @@ def parse_theta(value: object, dps: int, name: str = "theta") -> mpmath.mpf:
             raise ParameterError(name, value, _ALLOWED_THETA)
     with mpmath.workdps(dps):
         return +theta
+
+
+def _rounding_excess(text: str, dps: int) -> bool:
+    """True if `text` exceeds pi/2 only by rounding: the excess shrinks at twice the digits.
+
+    "24*pi/48" is pi/2 (its excess is noise, 10^-dps, and drops to 10^-2dps); "pi/2 + 1e-45"
+    is not. The test runs at 320 digits at least, so that the verdict does not depend on the
+    precision a caller (or a solver, which reads tilts at its own precision) asks for.
+    """
+    with mpmath.workdps(dps):
+        excess = _eval_expr(text) - mpmath.pi / 2
+    with mpmath.workdps(2 * dps):
+        again = _eval_expr(text) - mpmath.pi / 2
+    return excess <= 0 or abs(again) < excess * mpmath.mpf(10) ** -(dps // 2)
 
 
 def _within_ulp(value: mpmath.mpf | float, target: mpmath.mpf) -> bool:

@@ -482,7 +482,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(args.handler(args))
     except ParameterError as exc:
-        print(f"heundisk: error: {exc}", file=sys.stderr)
+        print(f"heundisk: error: {_as_option(exc)}", file=sys.stderr)
         return 2
     except HeundiskError as exc:  # a computation that could not certify its result
         print(f"heundisk: error: {exc}", file=sys.stderr)

@@ -12,7 +12,8 @@ Two integrators, both independent of the series of (24):
 
 * arbitrary precision — :func:`evaluate`, a Taylor method in ball arithmetic
   (:mod:`heundisk.taylor`): steps of half the radius of convergence, the targets read off the
-  series of the step that covers them, truncation bounded and added to the balls;
+  series of the step that covers them, rounding tracked by the balls and the truncation error
+  estimated (a fitted Cauchy bound with a safety factor, not a proof) and added to them;
 * float64 — :func:`evaluate_float64`, scipy's ``solve_ivp`` (DOP853 at rtol 3e-14, values at
   the targets through ``t_eval``, i.e. at actual steps, not from the far less accurate dense
   output), forward and backward from θ0.
@@ -241,6 +242,9 @@ def evaluate_float64(
         raise ParameterError("thetas", "array", "finite tilts in 0 < theta <= pi/2")
     if not 0 < theta0 <= np.pi / 2:
         raise ParameterError("theta0", theta0, "0 < theta <= pi/2")
+    for name, x in (("b0", b0), ("v00", v00)):
+        if not (np.isfinite(x) and abs(x) < 1e300):
+            raise ParameterError(name, x, "a finite float of magnitude below 1e300")
     a, bt, e = (float(q) for q in (disk.alpha, disk.beta, disk.e))
 
     def rhs(x, y):

@@ -3,9 +3,12 @@
 Independent of the series solutions of (24): it expands the *coefficients* M(x) of the system
 around each step's centre (python-flint ``arb_series``, so sin, cos and division of power series
 are done in C) and solves for the Taylor coefficients of y by Picard iteration, one order per
-iteration. Rounding errors are tracked by the balls; the truncation error is bounded from the
-known radius of convergence (the distance from the centre to the nearest singular point of M)
-and added to the radius.
+iteration. Rounding errors are tracked rigorously by the balls. The truncation error is an
+*estimate*, not a proof: a Cauchy bound |y_n| <= K R^-n with R the known radius of convergence
+(the distance from the centre to the nearest singular point of M), K fitted to the last quarter
+of the computed coefficients, times a safety factor 8, is added to the radius. What backs the
+integrator's digits beyond that estimate is its agreement with the two special-function
+methods (tests/test_three_methods_agree.py).
 """
 
 from __future__ import annotations

@@ -7,7 +7,18 @@ from pathlib import Path
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 
 subprocess.run(
-    [sys.executable, "-m", "heundisk", "plot", "planar", "--out", str(DOCS / "planar.png"),
-     "--points", "400", "--dps", "30"],
+    [
+        sys.executable,
+        "-m",
+        "heundisk",
+        "plot",
+        "planar",
+        "--out",
+        str(DOCS / "planar.png"),
+        "--points",
+        "400",
+        "--dps",
+        "30",
+    ],
     check=True,
 )

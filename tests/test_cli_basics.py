@@ -38,7 +38,7 @@ def test_disks_cylinder_takes_e(capsys):
     ("args", "message"),
     [
         (["disks", "--dps", "0"], "--dps must satisfy an integer in [1, 10000], got 0"),
-        (["disks", "--e", "-1"], "e must satisfy e >= 0, got -1"),
+        (["disks", "--e", "-1"], "--e must satisfy e >= 0, got -1"),
     ],
 )
 def test_usage_errors_one_line_exit_2(args, message):

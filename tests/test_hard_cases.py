@@ -1,0 +1,85 @@
+"""Hard cases found in review: exact zeros, cancellation near zeros, planar disks near θ = 0.
+
+Each reference is independent of the path under test: a closed-form asymptotic, the exact
+state itself, or another method at higher precision.
+"""
+
+import mpmath
+import pytest
+
+from heundisk import Disk, ParameterError
+from heundisk.cli import main
+from heundisk.solve import METHODS, InitialState, solve
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_planar_spin_at_small_tilt_matches_its_asymptotic(method):
+    # thin disk: v0 = B b' with B = sin θ / 2 exactly (the b-coefficient vanishes for β = 2α,
+    # e = 0) and b1' = 5θ/6 (1 + O(θ²)), so v0 = 5θ²/12 (1 + O(θ²)): exact to 24 digits here
+    t = solve(Disk.thin(), ["1e-12"], method=method, dps=15)
+    with mpmath.workdps(30):
+        ref = mpmath.mpf(5) / 12 * mpmath.mpf("1e-24")
+        assert abs(t.v0[0] - ref) < ref * mpmath.mpf(10) ** -15
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_state_with_zero_slope_is_reproduced_exactly(method):
+    # b0 = 1, v0 = 0 at θ0 gives db/dθ(θ0) = 0 exactly for the thin disk (both coefficients)
+    t = solve(Disk.thin(), ["1e-8"], solution=InitialState("1e-8", 1, 0), method=method, dps=16)
+    assert t.rows()[0][1:] == ("1.0", "0.0", "0.0")
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_particular_solution_near_a_zero_of_b(method):
+    state = InitialState("1.2", "0.8", "-2")
+    theta = "1.42056758836249"  # b crosses zero just above: b ≈ 1.6e-14, 14 digits cancel
+    ref = solve(Disk.euler_toy(), [theta], solution=state, method="ode", dps=40).b[0]
+    got = solve(Disk.euler_toy(), [theta], solution=state, method=method, dps=15).b[0]
+    with mpmath.workdps(50):
+        assert abs(got - ref) < abs(ref) * mpmath.mpf(10) ** -15
+
+
+@pytest.mark.parametrize("disk", [Disk.hoop(), Disk("1/20", "1/10", 0)], ids=["hoop", "light"])
+def test_ode_path_for_planar_disks_near_zero(disk):
+    ref = solve(disk, ["1e-8", "1e-3"], method="heun", dps=30)
+    got = solve(disk, ["1e-8", "1e-3"], method="ode", dps=12)
+    with mpmath.workdps(40):
+        for col in ("b", "db_dtheta", "v0"):
+            for a, b in zip(getattr(got, col), getattr(ref, col), strict=True):
+                assert abs(a - b) < abs(b) * mpmath.mpf(10) ** -12
+
+
+def test_ode_refuses_tilts_it_cannot_reach_in_reasonable_time():
+    with pytest.raises(ParameterError, match="theta >= 1e-20"):
+        solve(Disk.thin(), ["1e-30"], method="ode")
+
+
+def test_an_expression_above_half_pi_is_refused_at_every_precision():
+    for dps in (5, 16, 60):
+        with pytest.raises(ParameterError, match="0 < theta <= pi/2"):
+            solve(Disk.thin(), ["pi/2 + 1e-45"], dps=dps)
+    assert (
+        solve(Disk.thin(), ["24*pi/48"], dps=30).theta[0]
+        == solve(Disk.thin(), ["pi/2"], dps=30).theta[0]
+    )
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["table", "--theta", "1e999999999"],
+        ["table", "--alpha", "1e5000", "--beta", "1e5000"],
+        ["table", "--theta0", "1", "--b0", "1e5000", "--v0", "1", "--theta", "1"],
+        ["disks", "--e", "1e999999"],
+        ["table", "--theta", "1e-400", "--method", "ode"],
+    ],
+)
+def test_monster_numerals_are_usage_errors(args, capsys):
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("heundisk: error: --") and err.count("\n") == 1
+
+
+def test_verify_summary_is_markdown_only(capsys):
+    assert main(["verify", "--format", "json"]) == 2
+    assert "--format must satisfy markdown for the summary" in capsys.readouterr().err
