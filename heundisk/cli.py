@@ -52,7 +52,11 @@ def _cmd_disks(args: argparse.Namespace) -> int:
             ]
             cells += [mpmath.nstr(num.gamma, dps), mpmath.nstr(num.delta, dps)]
         rows.append([name, *cells, str(disk.gamma), str(disk.delta)])
-    meta = {"version": __version__, "dps": dps}
+    meta = {
+        "version": __version__,
+        "dps": dps,
+        "source": "heundisk.parameters.PRESETS (each preset's docstring gives its source)",
+    }
     sys.stdout.write(render(columns, rows, args.format, meta))
     return 0
 
@@ -278,14 +282,7 @@ def _meta(disk, solution, method, dps, backends) -> dict:
     sol = solution if isinstance(solution, str) else {"initial_state": solution.describe()}
     return {
         "version": __version__,
-        "disk": {
-            "name": disk.name,
-            "alpha": str(disk.alpha),
-            "beta": str(disk.beta),
-            "e": str(disk.e),
-            "gamma": str(disk.gamma),
-            "delta": str(disk.delta),
-        },
+        "disk": disk.describe(),
         "solution": sol,
         "method": method,
         "dps": dps,

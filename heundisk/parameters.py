@@ -116,6 +116,23 @@ class Disk:
         label = f", name={self.name!r}" if self.name else ""
         return f"Disk(alpha={self.alpha}, beta={self.beta}, e={self.e}{label})"
 
+    def describe(self) -> dict[str, str | None]:
+        """The disk and its constants as exact strings, for provenance blocks.
+
+        Examples
+        --------
+        >>> Disk.euler_toy().describe()["gamma"]
+        '94/29'
+        """
+        return {
+            "name": self.name,
+            "alpha": str(self.alpha),
+            "beta": str(self.beta),
+            "e": str(self.e),
+            "gamma": str(self.gamma),
+            "delta": str(self.delta),
+        }
+
     # -- derived constants (exact) -------------------------------------------------------------
 
     @property

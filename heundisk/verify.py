@@ -84,10 +84,16 @@ class MethodsReport:
             ]
             for i, t in enumerate(self.theta)
         ]
+        from . import __version__
+
+        sol = self.solution
         meta = {
-            "disk": repr(self.disk),
-            "solution": str(self.solution),
+            "version": __version__,
+            "disk": self.disk.describe(),
+            "solution": sol if isinstance(sol, str) else {"initial_state": sol.describe()},
+            "methods": list(self.methods),
             "dps": n,
+            "backends": self.tables[self.methods[0]].backends,
             "min_digits": self.min_digits,
             "ok": self.ok,
         }
