@@ -67,9 +67,9 @@ def _radius(c) -> float:
     return min(x, math.pi - x)
 
 
-THETA_MIN = mpmath.mpf("1e-20")
-"""Smallest tilt the ODE path accepts: integrating towards θ = 0 costs about 4·log10(θ0/θ) more
-digits and a step per halving of θ; below this use the heun or hypergeometric method."""
+THETA_MIN = "1e-20"
+"""Smallest tilt (and θ0) the ODE path accepts: integrating towards θ = 0 costs about
+4·log10(θ0/θ) more digits and a step per halving of θ; below, use heun or hypergeometric."""
 
 
 def evaluate(
@@ -131,17 +131,19 @@ def evaluate(
     if not thetas:
         return [], [], []
     with mpmath.workdps(20):
+        limit = mpmath.mpf("1e-20")  # THETA_MIN at this precision, not at import time's
         lowest = min(parse_theta(t, 20) for t in thetas)
-        if lowest < THETA_MIN:
-            raise ParameterError(
-                "theta", mpmath.nstr(lowest, 5), "theta >= 1e-20 with the ode method (use heun)"
-            )
         start = parse_theta(theta0, 20, "theta0")
+        for name, value in (("theta", lowest), ("theta0", start)):
+            if value < limit:
+                raise ParameterError(
+                    name, mpmath.nstr(value, 5), f"{name} >= 1e-20 with the ode method (use heun)"
+                )
         # an error at theta0 grows towards 0 like (theta0/theta)^3 in db/dtheta (b2' ~ theta^-3
         # against b1' ~ theta^0 or theta); one more power as margin
         growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
     extra = math.ceil(growth) + 8
-    for _ in range(3):
+    for attempt in range(3):
         work = dps + extra
         with flint_context(work), mpmath.workdps(work):
             x0 = arb_from_mpf(parse_theta(theta0, work, "theta0"))
@@ -163,6 +165,11 @@ def evaluate(
                 scale = ((abs(b) + abs(v)) * size / x.sin()).upper()
                 if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
                     db = flint.arb(0)
+                if attempt == 2:
+                    # last try: a ball that still holds 0 and is below 10^-dps of the size of
+                    # the state there is a zero (a root of b or v0 on the grid, to all digits)
+                    size = (abs(b) + abs(v) + abs(db)).upper() * flint.arb(10) ** -dps
+                    b, v = (_zero_if_below(z, size) for z in (b, v))
                 ok = ok and all(_good(z, dps) for z in (b, db, v))
                 bs.append(b)
                 dbs.append(db)
@@ -187,6 +194,12 @@ def _ball(x: object, name: str, digits: int | None):
     if digits is not None:
         z = z + flint.arb(0, abs(z).upper() * flint.arb(10) ** (-digits))
     return z
+
+
+def _zero_if_below(z, size):
+    import flint
+
+    return flint.arb(0) if z.contains(0) and z.rad() <= size else z
 
 
 def _good(z, dps: int) -> bool:

@@ -114,14 +114,14 @@ def _digits_of(z) -> float:
 
 
 def _relation_ball(
-    name: str, disk: Disk, theta: mpmath.mpf, x, y, work: int, rel_digits: float | None = None
+    name: str, disk: Disk, theta: mpmath.mpf, x, y, work: int, errors: tuple | None = None
 ):
     """The generated relation `name` (v0_from_db or db_from_v0) in ball arithmetic.
 
     The relation is linear, c1(θ) x + c2(θ) y, with coefficients that cancel internally for some
     disks (for β = 2α, e = 0 the coefficient of b in v0 vanishes identically): the balls see
-    that, the mpmath version would return its rounding noise as digits. x and y are correct to
-    `rel_digits` digits (exact if None).
+    that, the mpmath version would return its rounding noise as digits. `errors` are absolute
+    error bounds of x and y (exact if None); each enters through its own coefficient.
     """
     import flint
 
@@ -135,9 +135,9 @@ def _relation_ball(
         c1 = fn(th, 1, 0, a, bt, e)
         c2 = fn(th, 0, 1, a, bt, e)
         z = c1 * xb + c2 * yb
-        if rel_digits is not None:
-            err = (abs(c1) * abs(xb) + abs(c2) * abs(yb)) * flint.arb(10) ** -rel_digits
-            z += flint.arb(0, err.upper())
+        if errors is not None:
+            ex, ey = (arb_from_mpf(mpmath.mpf(v)) for v in errors)
+            z += flint.arb(0, (abs(c1) * ex + abs(c2) * ey).upper())
         return z
 
 
@@ -155,15 +155,18 @@ def _evaluate(
     solution: str | InitialState,
     method: str,
     work: int,
-) -> tuple[list, list, list | None, list[tuple[float, float]]]:
-    """b, db/dθ (and v0 for the ode method) at every tilt, with the digits each lost.
+) -> tuple[list, list, list | None, list[tuple]]:
+    """b, db/dθ (and v0 for the ode method) at every tilt, with the size of the terms of each.
 
     The methods certify their values to `work` digits relative to their inputs; what they cannot
     see is cancellation in p b1 + q b2 when a particular solution is near a zero of b or db/dθ,
     which is measured here. The tilts go to the methods as given (strings stay strings), so that
     each reads them at its own working precision: π/2 rounded at ours may exceed π/2 at theirs.
     """
-    none = [(0.0, 0.0)] * len(thetas)
+
+    def own(b, db):  # certified relative to themselves: their own size is their scale
+        return [(abs(x), abs(y)) for x, y in zip(b, db, strict=True)]
+
     if method == "ode":
         from . import integrate
 
@@ -177,13 +180,14 @@ def _evaluate(
             b, db, v0 = integrate.evaluate(
                 disk, thetas, theta0, b0, v00, dps=work, initial_digits=digits - 3
             )
-        return b, db, v0, none
+        return b, db, v0, own(b, db)
 
     evaluate = _basis_method(method)
     if not isinstance(solution, InitialState):
         p, q = (1, 0) if solution == "regular" else (0, 1)
         values = evaluate(disk, thetas, p, q, dps=work)
-        return [v[0] for v in values], [v[1] for v in values], None, none
+        b, db = [v[0] for v in values], [v[1] for v in values]
+        return b, db, None, own(b, db)
 
     theta0 = parse_theta(solution.theta0, work, "theta0")
     b0, v00 = _mpf(solution.b0), _mpf(solution.v0)
@@ -195,13 +199,12 @@ def _evaluate(
     det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
     p = (b0 * dy2 - y2 * db0) / det
     q = (y1 * db0 - b0 * dy1) / det
-    b, db, lost = [], [], []
+    b, db, scales = [], [], []
     for (u1, du1), (u2, du2) in zip(basis1[1:], basis2[1:], strict=True):
-        bi, dbi = p * u1 + q * u2, p * du1 + q * du2
-        lost.append((_lost(bi, abs(p * u1) + abs(q * u2)), _lost(dbi, abs(p * du1) + abs(q * du2))))
-        b.append(bi)
-        db.append(dbi)
-    return b, db, None, lost
+        b.append(p * u1 + q * u2)
+        db.append(p * du1 + q * du2)
+        scales.append((abs(p * u1) + abs(q * u2), abs(p * du1) + abs(q * du2)))
+    return b, db, None, scales
 
 
 def _lost(value, scale) -> float:
@@ -274,9 +277,12 @@ def solve(
         work = dps + guard
         grid = [parse_theta(t, work) for t in thetas]
         with mpmath.workdps(work):
-            b, db, v0, lost = _evaluate(disk, list(thetas), solution, method, work)
+            b, db, v0, scales = _evaluate(disk, list(thetas), solution, method, work)
+            lost = [
+                (_lost(x, sx), _lost(y, sy)) for x, y, (sx, sy) in zip(b, db, scales, strict=True)
+            ]
             if v0 is None:
-                v0, lost_v = _spin(disk, grid, b, db, work, lost)
+                v0, lost_v = _spin(disk, grid, b, db, work, scales)
             else:
                 lost_v = [0.0] * len(grid)  # the integrator's own v0, certified by its balls
         worst = max([x for pair in lost for x in pair] + lost_v, default=0.0)
@@ -297,11 +303,15 @@ def _zeroed(values: list, lost: list[float], limit: float) -> list:
     return [mpmath.mpf(0) if li > limit else x for x, li in zip(values, lost, strict=True)]
 
 
-def _spin(disk: Disk, grid, b, db, work: int, lost) -> tuple[list, list[float]]:
+def _spin(disk: Disk, grid, b, db, work: int, scales) -> tuple[list, list[float]]:
     """v0 from the linear relation, in balls, and the digits it lost at each point."""
     v0, out = [], []
-    for theta, bi, dbi, (lb, ld) in zip(grid, b, db, lost, strict=True):
-        z = _relation_ball("v0_from_db", disk, theta, bi, dbi, work + 10, work - max(lb, ld) - 1)
+    unit = mpmath.mpf(10) ** -(work - 1)
+    for theta, bi, dbi, (sb, sd) in zip(grid, b, db, scales, strict=True):
+        # absolute errors of b and db/dθ, each the size of its own terms times 10^-work:
+        # a cancelling db/dθ must not swamp a sound b
+        errors = (sb * unit, sd * unit)
+        z = _relation_ball("v0_from_db", disk, theta, bi, dbi, work + 10, errors)
         if bi == 0 and dbi == 0:
             v0.append(mpmath.mpf(0))  # the trivial solution
             out.append(0.0)

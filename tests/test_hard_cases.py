@@ -83,3 +83,42 @@ def test_monster_numerals_are_usage_errors(args, capsys):
 def test_verify_summary_is_markdown_only(capsys):
     assert main(["verify", "--format", "json"]) == 2
     assert "--format must satisfy markdown for the summary" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_spin_survives_a_cancelling_slope(method):
+    # V makes db/dθ(0.3) = 0 for the state (0.3, 1, V): db cancels completely, v0 must not care
+    V = "0.1036012443790826209111326923033771080563675740922937294274007530731463"
+    t = solve(Disk.euler_toy(), ["0.3"], solution=InitialState("0.3", 1, V), method=method, dps=15)
+    with mpmath.workdps(80):
+        assert abs(t.v0[0] - mpmath.mpf(V)) < mpmath.mpf(10) ** -15
+
+
+def test_spin_at_a_root_of_b_keeps_its_digits(capsys):
+    root = "1.42056758836249491245347932790598153813911629635593669014754"
+    code = main(
+        [
+            "table",
+            "--theta0",
+            "1.2",
+            "--b0",
+            "0.8",
+            "--v0",
+            "-2",
+            "--theta",
+            root,
+            "--dps",
+            "5",
+            "--method",
+            "all",
+        ]
+    )
+    out = capsys.readouterr().out.splitlines()[1].split(",")
+    assert code == 0
+    assert out[3] == "-1.7364"  # v0 there, by all three methods (heun at 60 digits: -1.73644...)
+
+
+def test_ode_limits_apply_to_theta0_and_include_the_bound():
+    with pytest.raises(ParameterError, match="theta0 >= 1e-20"):
+        solve(Disk.thin(), ["0.5"], solution=InitialState("1e-400", 1, 1), method="ode")
+    assert solve(Disk.thin(), ["1e-20"], method="ode", dps=10).b[0] > 0
