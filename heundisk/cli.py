@@ -241,9 +241,11 @@ def _table_text(disk, solution, thetas, method, dps, fmt) -> tuple[str, bool]:
 
     methods = METHODS if method == "all" else (method,)
     tables: dict[str, Table] = {}
-    chunk = 64
     with _progress(len(thetas) * len(methods)) as bar:
         for m in methods:
+            # chunks feed the progress bar; the ODE takes the grid whole, since every chunk would
+            # integrate (and seed) again from theta0
+            chunk = max(1, len(thetas)) if m == "ode" else 64
             parts = []
             for i in range(0, len(thetas), chunk):
                 parts.append(

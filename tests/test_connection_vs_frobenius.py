@@ -23,22 +23,25 @@ def rel(a, b):
         return abs(a - b) / max(abs(a), abs(b))
 
 
-def check(disk, thetas, dps, digits):
+def worst(disk, thetas, dps):
+    """Largest relative difference of (b, db/dθ) of b1 and b2 between the two modules."""
+    out = mpmath.mpf(0)
     for th in thetas:
         for which in ("regular_solution", "log_solution"):
             h = getattr(hypergeometric, which)(disk, th, dps=dps)
             f = getattr(frobenius, which)(disk, th, dps=dps)
-            for a, b in zip(h, f, strict=True):
-                assert rel(a, b) < mpmath.mpf(10) ** -digits, (which, th)
+            out = max([out, *(rel(a, b) for a, b in zip(h, f, strict=True))])
+    return out
 
 
 @pytest.mark.parametrize("name", ["thin", "euler-toy"])
 def test_closed_forms_equal_frobenius_at_a_few_tilts(name):
-    check(DISKS[name], ["1e-6", "0.05", "pi/6", "1.3", "pi/2 - 1e-9", "pi/2"], dps=50, digits=48)
+    thetas = ["1e-6", "0.05", "pi/6", "1.3", "pi/2 - 1e-9", "pi/2"]
+    assert worst(DISKS[name], thetas, dps=50) < mpmath.mpf(10) ** -48
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(DISKS))
 def test_closed_forms_equal_frobenius_at_50_tilts_to_45_digits(name):
     thetas = ["1e-6"] + [f"pi/2*{k}/49" for k in range(1, 50)]
-    check(DISKS[name], thetas, dps=50, digits=45)
+    assert worst(DISKS[name], thetas, dps=50) < mpmath.mpf(10) ** -45

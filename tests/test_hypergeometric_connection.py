@@ -44,18 +44,21 @@ def _rel(a, b):
         return abs(a - b) / abs(b)
 
 
-def _check(disk, thetas, digits=45):
+def _worst(disk, thetas):
+    """Largest relative difference of b1, b1', b2, b2' from the independent reference."""
     ref = _reference(disk, thetas)
+    worst = mpmath.mpf(0)
     for theta, ((r1, dr1), (r2, dr2)) in zip(thetas, ref, strict=True):
         b1, db1 = regular_solution(disk, theta, dps=50)
         b2, db2 = log_solution(disk, theta, dps=50)
         for got, want in ((b1, r1), (db1, dr1), (b2, r2), (db2, dr2)):
-            assert _rel(got, want) < mpmath.mpf(10) ** -digits, theta
+            worst = max(worst, _rel(got, want))
+    return worst
 
 
 @pytest.mark.parametrize("name", ["euler-toy", "thin"])
 def test_closed_forms_match_frobenius_fast(name):
-    _check(DISKS[name], FAST_THETAS)
+    assert _worst(DISKS[name], FAST_THETAS) < mpmath.mpf(10) ** -45
 
 
 @pytest.mark.slow
@@ -65,7 +68,7 @@ def test_closed_forms_match_frobenius_50_thetas(name):
     with mpmath.workdps(80):
         thetas = [mpmath.mpf(10) ** -6] + [mpmath.pi / 2 * mpmath.mpf(k) / 49 for k in range(1, 50)]
         thetas = [mpmath.nstr(t, 70) for t in thetas[:-1]] + ["pi/2"]
-    _check(DISKS[name], thetas)
+    assert _worst(DISKS[name], thetas) < mpmath.mpf(10) ** -45
 
 
 @pytest.mark.parametrize(
@@ -76,7 +79,7 @@ def test_closed_forms_match_frobenius_50_thetas(name):
 def test_closed_forms_where_the_radicand_is_positive(disk):
     # γ < 9/4: Re(9/16 − (γ+iδ)/4) > 0, s (nearly) real; the other side of the branch discussion
     assert disk.gamma < Fraction(9, 4)
-    _check(disk, ["0.2", "0.9"])
+    assert _worst(disk, ["0.2", "0.9"]) < mpmath.mpf(10) ** -45
 
 
 @pytest.mark.parametrize("name", sorted(DISKS))
