@@ -51,6 +51,7 @@ __all__ = [
     "THETA_MIN",
     "Motion",
     "SeedPoint",
+    "enclose",
     "evaluate",
     "evaluate_float64",
     "integrate_motion",
@@ -240,6 +241,127 @@ def _check_low(value: object, name: str) -> mpmath.mpf:
         return th
 
 
+def _lowest(thetas: Sequence[object]) -> mpmath.mpf:
+    """The smallest tilt at 20 digits, every tilt validated (refused below THETA_MIN).
+
+    Exact binary tilts (mpf, as the front end passes them) are checked through the smallest and
+    the largest alone: the domain is an interval. Any failure is reported as the tilt-by-tilt
+    check reports it (the first offending tilt).
+    """
+    if all(isinstance(t, mpmath.mpf) and mpmath.isfinite(t) for t in thetas):
+        with mpmath.workdps(20):
+            lo, hi = min(thetas), max(thetas)
+            try:
+                _check_low(hi, "theta")
+                return _check_low(lo, "theta")
+            except ParameterError:
+                pass
+    return min(_check_low(t, "theta") for t in thetas)
+
+
+def _tilt_balls(thetas: Sequence[object]) -> list:
+    """Balls of validated tilts (an mpf is exact; one just above π/2 is π/2 rounded up)."""
+    import flint
+
+    from .balls import arb_from_mpf, theta_ball
+
+    half_pi = flint.arb.pi() / 2
+    out = []
+    for t in thetas:
+        if isinstance(t, mpmath.mpf):
+            ball = arb_from_mpf(t)
+            out.append(half_pi if ball > half_pi else ball)
+        else:
+            out.append(theta_ball(t, checked=True))
+    return out
+
+
+def _integrate(
+    disk: Disk,
+    thetas: Sequence[object],
+    theta0: object,
+    b0: object,
+    v00: object,
+    dps: int,
+    initial_digits: int | None,
+    requested: int | None,
+    slope: bool,
+) -> tuple[list, list, list]:
+    """Balls of b, db/dθ (if `slope`, else an empty list) and v0, each certified to `dps` digits.
+
+    The working precision is raised (:data:`ATTEMPTS` tries) until every ball certifies; at the
+    last try a ball that holds 0 and is below 10^-dps of the size of the state there is a zero
+    (an exact 0). Then PrecisionLossError.
+    """
+    import flint
+
+    from .balls import bits_for, certifies, theta_ball, working_precision
+    from .equations._numeric import theta_rhs_arb
+    from .taylor import taylor_solve
+
+    lowest = _lowest(thetas)
+    with mpmath.workdps(20):
+        start = theta0.theta(20) if isinstance(theta0, SeedPoint) else _check_low(theta0, "theta0")
+        # an error at theta0 grows towards 0 like (theta0/theta)^3 in db/dtheta (b2' ~ theta^-3
+        # against b1' ~ theta^0 or theta); one more power as margin
+        growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
+    # towards π/2 nothing grows like that: those targets need the guard digits alone
+    extra_up = 8
+    extra = math.ceil(growth) + extra_up
+    system = rational_system(disk.alpha, disk.beta, disk.e)
+    work = dps
+    for attempt in range(ATTEMPTS):
+        work = dps + extra
+        bits = bits_for(work)
+        with working_precision(bits + 10), mpmath.workdps(work):
+            thb = _tilt_balls(thetas)
+            targets = [(x / 2).tan() for x in thb]
+            if isinstance(theta0, SeedPoint):
+                x0 = flint.arb(_fmpq(theta0.t))
+                y0 = list(_seed_balls(disk, theta0, bits + 10))
+            else:
+                x0 = (theta_ball(theta0, "theta0") / 2).tan()
+                y0 = [_ball(b0, "b0", initial_digits), _ball(v00, "v00", initial_digits)]
+            ys = taylor_solve(system, x0, y0, targets, (bits_for(dps + extra_up) + 4, bits + 4))
+            a, bt, e = _params_arb(disk)
+            size = max(1, (a + bt + e + 1) ** 2 / (bt * e**2 + 4 * a * (bt + 1)))
+            bs, dbs, vs, ok = [], [], [], True
+            for x, (b, v) in zip(thb, ys, strict=True):
+                db = None
+                if slope:
+                    # db/dθ = m_b b + m_v v; where the two cancel exactly (at a state's own θ0
+                    # with a zero slope) the ball only ever shrinks around 0: a zero of db/dθ
+                    m_b = theta_rhs_arb(x, 1, 0, a, bt, e)[0]
+                    m_v = theta_rhs_arb(x, 0, 1, a, bt, e)[0]
+                    db = m_b * b + m_v * v
+                    # the size of the terms inside m_b, m_v (they are ratios of polynomials in
+                    # α, β, e of this size over D tan θ, D sin θ), for an exact zero of db/dθ
+                    # that comes out of cancelling terms as a ball around 0 at every precision
+                    scale = ((abs(b) + abs(v)) * size / x.sin()).upper()
+                    if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
+                        db = flint.arb(0)
+                if attempt == ATTEMPTS - 1:
+                    # last try: a ball that still holds 0 and is below 10^-dps of the size of
+                    # the state there is a zero (a root of b or v0 on the grid, to all digits)
+                    zsize = abs(b) + abs(v) + (abs(db) if db is not None else 0)
+                    zsize = zsize.upper() * flint.arb(10) ** -dps
+                    b, v = (_zero_if_below(z, zsize) for z in (b, v))
+                ok = ok and certifies(b, dps) and certifies(v, dps)
+                if db is not None:
+                    ok = ok and certifies(db, dps)
+                    dbs.append(db)
+                bs.append(b)
+                vs.append(v)
+        if ok:
+            return bs, dbs, vs
+        extra, extra_up = extra * 2 + 10, extra_up * 2 + 10
+    asked = dps if requested is None else requested
+    raise PrecisionLossError(
+        f"the ode method could not prove the {asked} digits asked for in b, db/dθ and v0 "
+        f"(working precision raised to {work} digits; a zero of b, db/dθ or v0 on the grid?)"
+    )
+
+
 def evaluate(
     disk: Disk,
     thetas: Sequence[object],
@@ -299,71 +421,48 @@ def evaluate(
     >>> abs(b0 - 1) < mpmath.mpf(10) ** -28, abs(v0 - mpmath.mpf("0.5")) < mpmath.mpf(10) ** -28
     (True, True)
     """
-    import flint
-
-    from .balls import arb_to_mpf, bits_for, certifies, theta_ball, working_precision
-    from .equations._numeric import theta_rhs_arb
-    from .taylor import taylor_solve
+    from .balls import arb_to_mpf
 
     check_dps(dps)
     if not thetas:
         return [], [], []
-    lowest = min(_check_low(t, "theta") for t in thetas)
-    with mpmath.workdps(20):
-        start = theta0.theta(20) if isinstance(theta0, SeedPoint) else _check_low(theta0, "theta0")
-        # an error at theta0 grows towards 0 like (theta0/theta)^3 in db/dtheta (b2' ~ theta^-3
-        # against b1' ~ theta^0 or theta); one more power as margin
-        growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
-    extra = math.ceil(growth) + 8
-    system = rational_system(disk.alpha, disk.beta, disk.e)
-    work = dps
-    for attempt in range(ATTEMPTS):
-        work = dps + extra
-        bits = bits_for(work)
-        with working_precision(bits + 10), mpmath.workdps(work):
-            thb = [theta_ball(t, checked=True) for t in thetas]  # checked above
-            targets = [(x / 2).tan() for x in thb]
-            if isinstance(theta0, SeedPoint):
-                x0 = flint.arb(_fmpq(theta0.t))
-                y0 = list(_seed_balls(disk, theta0, bits + 10))
-            else:
-                x0 = (theta_ball(theta0, "theta0") / 2).tan()
-                y0 = [_ball(b0, "b0", initial_digits), _ball(v00, "v00", initial_digits)]
-            ys = taylor_solve(system, x0, y0, targets, bits + 4)
-            a, bt, e = _params_arb(disk)
-            size = max(1, (a + bt + e + 1) ** 2 / (bt * e**2 + 4 * a * (bt + 1)))
-            bs, dbs, vs, ok = [], [], [], True
-            for x, (b, v) in zip(thb, ys, strict=True):
-                # db/dθ = m_b b + m_v v; where the two cancel exactly (at a state's own θ0 with
-                # a zero slope) the ball only ever shrinks around 0: that is a zero of db/dθ
-                m_b = theta_rhs_arb(x, 1, 0, a, bt, e)[0]
-                m_v = theta_rhs_arb(x, 0, 1, a, bt, e)[0]
-                db = m_b * b + m_v * v
-                # the size of the terms inside m_b, m_v (they are ratios of polynomials in
-                # α, β, e of this size over D tan θ, D sin θ), for an exact zero of db/dθ that
-                # comes out of cancelling terms as a ball around 0 at every precision
-                scale = ((abs(b) + abs(v)) * size / x.sin()).upper()
-                if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
-                    db = flint.arb(0)
-                if attempt == ATTEMPTS - 1:
-                    # last try: a ball that still holds 0 and is below 10^-dps of the size of
-                    # the state there is a zero (a root of b or v0 on the grid, to all digits)
-                    zsize = (abs(b) + abs(v) + abs(db)).upper() * flint.arb(10) ** -dps
-                    b, v = (_zero_if_below(z, zsize) for z in (b, v))
-                ok = ok and all(certifies(z, dps) for z in (b, db, v))
-                bs.append(b)
-                dbs.append(db)
-                vs.append(v)
-        if ok:
-            with mpmath.workdps(dps):
-                b_out, db_out, v_out = ([+arb_to_mpf(z) for z in col] for col in (bs, dbs, vs))
-                return b_out, db_out, v_out
-        extra = extra * 2 + 10
-    asked = dps if requested is None else requested
-    raise PrecisionLossError(
-        f"the ode method could not prove the {asked} digits asked for in b, db/dθ and v0 "
-        f"(working precision raised to {work} digits; a zero of b, db/dθ or v0 on the grid?)"
+    bs, dbs, vs = _integrate(
+        disk, thetas, theta0, b0, v00, dps, initial_digits, requested, slope=True
     )
+    with mpmath.workdps(dps):
+        b_out, db_out, v_out = ([+arb_to_mpf(z) for z in col] for col in (bs, dbs, vs))
+    return b_out, db_out, v_out
+
+
+def enclose(
+    disk: Disk,
+    thetas: Sequence[object],
+    theta0: object,
+    b0: object,
+    v00: object,
+    *,
+    dps: int = 30,
+    initial_digits: int | None = None,
+) -> tuple[list, list]:
+    """Balls of b and v0 at every tilt (as :func:`evaluate`, without db/dθ and the rounding).
+
+    Each ball is certified to `dps` digits or is an exact 0 (a value that vanishes to all
+    digits at the last working precision tried, as in :func:`evaluate`). For a caller that
+    works in balls (the ode method, whose front end forms db/dθ itself from b and v0).
+
+    Examples
+    --------
+    >>> (b,), (v,) = enclose(Disk.euler_toy(), [mpmath.mpf("1.25")], "0.4", 1, "0.5", dps=30)
+    >>> ref, _, _ = evaluate(Disk.euler_toy(), ["1.25"], "0.4", 1, "0.5", dps=40)
+    >>> from heundisk.balls import arb_from_mpf
+    >>> b.overlaps(arb_from_mpf(ref[0])), b.rad() < abs(b) * 1e-30
+    (True, True)
+    """
+    check_dps(dps)
+    if not thetas:
+        return [], []
+    bs, _, vs = _integrate(disk, thetas, theta0, b0, v00, dps, initial_digits, None, slope=False)
+    return bs, vs
 
 
 def _ball(x: object, name: str, digits: int | None):

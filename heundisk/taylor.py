@@ -3,18 +3,33 @@ r"""A Taylor integrator for linear systems y' = A(t) y with rational A, with a p
 The system is given as :math:`A = P/Q`: a matrix of polynomials P over one polynomial Q, with
 rational coefficients, :math:`Q = \ell\, t^a (1+t^2)^b`, so that the only singular points are
 t = 0 and t = ±i (:class:`RationalSystem` checks this form exactly). At a centre c the Taylor
-coefficients of y follow from :math:`Q(c+x)\, y'(x) = P(c+x)\, y(x)`, a recurrence of
-``deg Q + 1`` terms, computed in ball arithmetic (python-flint ``arb``), so rounding is
-accounted for rigorously; every value read off the truncated series has the proven bound of the
-truncation error below added to its radius.
+coefficients of y follow, row by row, from :math:`D_i(c+x)\, y_i'(x) = \sum_j N_{ij}(c+x)\,
+y_j(x)` (:math:`D_i` the least common denominator of row i of A in lowest terms, of the same
+form as Q), a recurrence of ``deg D_i + 1`` terms, computed in ball arithmetic (python-flint
+``arb``), so rounding is accounted for rigorously; every value read off the truncated series has
+the proven bound of the truncation error below added to its radius.
 
-**The majorant.** Let :math:`R` be a lower bound of the distance from c to {0, ±i} and
-:math:`0 < \rho < R`. On the circle :math:`|x| = \rho`,
-:math:`|P_{ij}(c+x)| \le \sum_k |p_{ij,k}| \rho^k` and
-:math:`|Q(c+x)| \ge |\ell|\,(|c|-\rho)^a\,(\sqrt{1+c^2}-\rho)^{2b}` (each factor of Q is at
-least the distance of c to its root minus ρ), so :math:`\|A(c+x)\|_\infty \le B` there
-(:math:`\|\cdot\|_\infty` the maximum row sum) and, by Cauchy's estimate on that circle, the
-Taylor coefficients of A at c obey :math:`\|A_k\|_\infty \le B \rho^{-k}`.
+**The majorant.** Each entry of A, in lowest terms, is its polynomial part plus its principal
+parts at its poles p ∈ {0, i, −i}:
+:math:`A_{ij}(t) = E_{ij}(t) + \sum_{p,k} c_{ij,p,k}\,(t-p)^{-k}`, the :math:`c_{ij,p,k}`
+enclosed once per system (Laurent coefficients, in balls; those at −i are the conjugates of those
+at i). At a real centre c let :math:`d_p \le |c - p|` (:math:`d_0 = |c|`,
+:math:`d_{\pm i} = \sqrt{1+c^2}`) and :math:`0 < \rho \le \min_p d_p`. The coefficient of
+:math:`x^m` in :math:`(c - p + x)^{-k}` has modulus :math:`\binom{m+k-1}{k-1} |c-p|^{-k-m} \le
+\beta_k(\rho/d_p)\, d_p^{-k} \rho^{-m}`, with :math:`\beta_k(r) = \max_{m \ge 0}
+\binom{m+k-1}{k-1} r^m` (:math:`\beta_1(r) = 1` for r ≤ 1; for k ≥ 2 finite only for r < 1),
+and the polynomial part has :math:`|e_{ij,m}| \le (\max_l |e_{ij,l}| \rho^l)\, \rho^{-m}`.
+So the Taylor coefficients of A at c obey :math:`\|A_m\|_\infty \le B \rho^{-m}`
+(:math:`\|\cdot\|_\infty` the maximum row sum) with
+
+.. math::
+
+    B = \max_i \sum_j \Big(\max_l |e_{ij,l}| \rho^l
+        + \sum_{p,k} |c_{ij,p,k}|\, \beta_k(\rho/d_p)\, d_p^{-k}\Big).
+
+Unlike Cauchy's estimate on a circle inside the disc of convergence, ρ may be the whole
+distance to a simple pole (here t = 0, the nearest singular point of every real centre), and
+Bρ is then about the size of the residues, not R/(R − ρ) times it.
 
 **Claim.** Let :math:`y_0, \dots, y_N` be the computed coefficients (balls containing the true
 ones), s ≥ 0 an integer with
@@ -40,18 +55,25 @@ using :math:`\sum_{j=1}^{m} j^s \le m^{s+1}/(s+1) + m^s`. By the condition (whos
 decreases in n) this is at most :math:`K (n+1)^s \rho^{-n-1} \le K (n+2)^s \rho^{-(n+1)}`. ∎
 
 **Tail.** Hence at :math:`|x| \le \eta\rho` (η < 1) every component of
-:math:`\sum_{m>N} y_m x^m` is at most :math:`K (N+2)^s \eta^{N+1} / (1 - ((N+3)/(N+2))^s \eta)`,
-the bound of :func:`heundisk.frobenius.bounds.tail_bounds` (same majorant form). Nothing is
-fitted or estimated; a wrong input (a radius ρ ≥ R, too few terms) either makes the bound
-infinite or makes it large, never silently small: the tests check both, and that the bound
-contains the true error measured against an independent evaluation at twice the precision.
+:math:`\sum_{m>n} y_m x^m` (any n ≤ N: the majorant holds for every coefficient) is at most
+:math:`K (n+2)^s \eta^{n+1} / (1 - ((n+3)/(n+2))^s \eta)`, the bound of
+:func:`heundisk.frobenius.bounds.tail_bounds` (same majorant form). Nothing is fitted or
+estimated; a wrong input (a radius ρ beyond the nearest pole, a circle inside the step, too few
+terms) either makes the bound infinite or makes it large, never silently small: the tests check
+both, that B bounds the Taylor coefficients of A computed independently (and fails to when a
+principal part is dropped), and that the bound contains the true error measured against an
+independent evaluation at twice the precision.
 
-**Steps.** The ball recurrence divides by :math:`q_0 = Q(c)`, so the radii grow at most like
-:math:`u_*^{-n}`, :math:`\sum_{k\ge1} |q_k| u_*^k = |q_0|` (all of Q's coefficients in
-absolute value). The step h is the smaller of ``step`` R and 0.8 :math:`u_*`, so that both the
-series and its rounding errors decay along the step; ρ = min(0.75 R, 2h). The order N is chosen
-per centre from the wanted bits (about bits·ln 2/ln(ρ/h) terms) and raised until the proven tail
-is below :math:`2^{-\text{bits}}` of the state there.
+**Steps and dense output.** The ball recurrence of row i divides by :math:`D_i(c)`, so the radii
+grow at most like :math:`u_*^{-n}`, :math:`\sum_{k\ge1} |d_{i,k}| u_*^k = |d_{i,0}|` (smallest
+over the rows). The step h is the smaller of ``step`` R and 0.8 :math:`u_*`, so that both the
+series and its rounding errors decay along the step; ρ is the candidate in (1.2h, R] that
+predicts the fewest terms. Every target is read off the series of its nearest centre (so at
+|x| ≲ h/2), summed to the fewest terms whose proven tail, at the largest |x| of the targets
+sharing that count, is below the tolerance; the series is summed in full only for the next
+centre, at distance h. The order N is chosen per centre from the wanted bits (about
+bits·ln 2/ln(ρ/h) terms) and raised until the proven tail there is below
+:math:`2^{-\text{bits}}` of the state at the centre.
 """
 
 from __future__ import annotations
@@ -61,7 +83,7 @@ from collections.abc import Sequence
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
 
-from flint import arb, arb_poly, fmpq, fmpq_poly
+from flint import acb, acb_poly, acb_series, arb, arb_poly, arb_series, fmpq, fmpq_poly
 
 from .balls import working_precision
 from .errors import PrecisionLossError
@@ -70,6 +92,8 @@ from .frobenius.bounds import tail_bounds, terms_for
 __all__ = ["Expansion", "RationalSystem", "expand", "taylor_solve"]
 
 _BOUND_PREC = 64
+_PART_PREC = 128  # the principal parts: only upper bounds of their moduli are used
+_GROUP = 12  # dense output: targets summed to the same count of terms, in steps of this
 
 
 def _factor(den: fmpq_poly) -> tuple[fmpq, int, int]:
@@ -86,20 +110,61 @@ def _factor(den: fmpq_poly) -> tuple[fmpq, int, int]:
 
 
 @dataclass(frozen=True)
+class PartialFractions:
+    """num/den = E(t) + sum c_{p,k} (t - p)^-k: E exactly, upper bounds of |c_{p,k}|.
+
+    ``parts`` holds (pole, k, bound) with pole 0 for t = 0 and 1 for each of t = i and t = -i
+    (conjugate coefficients: one bound serves both).
+    """
+
+    parts: tuple[tuple[int, int, arb], ...]
+    poly: fmpq_poly | None
+
+    @classmethod
+    def of(cls, num: fmpq_poly, den: fmpq_poly, form: tuple[fmpq, int, int]) -> PartialFractions:
+        """The decomposition of num/den, den = lead t^a (1+t^2)^b, num coprime to den."""
+        lead, a, b = form
+        if num.is_zero():
+            return cls((), None)
+        poly = num // den if num.degree() >= den.degree() else None
+        parts: list[tuple[int, int, arb]] = []
+        with working_precision(_PART_PREC):
+            if a:
+                # num / (lead (1+t^2)^b) at t = 0: its coefficient of t^(a-k) is c_{0,k}
+                g = arb_series(arb_poly(num).coeffs(), prec=a) / arb_series(
+                    (arb_poly(fmpq_poly([1, 0, 1]) ** b) * arb(lead)).coeffs(), prec=a
+                )
+                coeffs = g.coeffs() + [arb(0)] * a
+                parts += [(0, k, arb(abs(coeffs[a - k]).upper())) for k in range(1, a + 1)]
+            if b:
+                # num / (lead t^a (t+i)^b) at t = i + u: its coefficient of u^(b-k) is c_{i,k}
+                shift = acb_poly([acb(0, 1), 1])
+                top = acb_poly(num)(shift)
+                bottom = (acb_poly([acb(0, 1), 1]) ** a) * (acb_poly([acb(0, 2), 1]) ** b)
+                g = acb_series(top.coeffs(), prec=b) / acb_series(
+                    (bottom * acb(lead)).coeffs(), prec=b
+                )
+                coeffs = g.coeffs() + [acb(0)] * b
+                parts += [(1, k, arb(abs(coeffs[b - k]).upper())) for k in range(1, b + 1)]
+        return cls(tuple(parts), poly)
+
+
+@dataclass(frozen=True)
 class RationalSystem:
     """y' = (P/Q) y: P a square matrix of polynomials, Q = lead t^a (1+t^2)^b (checked).
 
-    Each entry P_ij/Q is also kept in lowest terms (``reduced``) for the majorant, whose bound
-    of |A_ij| on a circle is the bound of the numerator over the least value of the denominator:
-    a common factor left in both would be counted twice.
+    Each entry P_ij/Q is also kept in lowest terms (``reduced``), with its partial fractions
+    (``fractions``) for the majorant: a common factor left in numerator and denominator would
+    count a pole that is not there. ``rows`` holds the recurrence of each row in lowest terms,
+    (D_i, (N_i1, ..., N_in)) with A_ij = N_ij / D_i and D_i monic: fewer terms than over Q.
 
     Examples
     --------
     y' = y/t (solution y = t):
 
     >>> sys1 = RationalSystem(((fmpq_poly([1]),),), fmpq_poly([0, 1]))
-    >>> sys1.a, sys1.b
-    (1, 0)
+    >>> sys1.a, sys1.b, sys1.fractions[0][0].parts[0][:2]
+    (1, 0, (0, 1))
     """
 
     P: tuple[tuple[fmpq_poly, ...], ...]
@@ -107,12 +172,14 @@ class RationalSystem:
     a: int = 0
     b: int = 0
     reduced: tuple = ()
+    fractions: tuple[tuple[PartialFractions, ...], ...] = ()
+    rows: tuple[tuple[fmpq_poly, tuple[fmpq_poly, ...]], ...] = ()
 
     def __post_init__(self) -> None:
         _, a, b = _factor(self.Q)
         object.__setattr__(self, "a", a)
         object.__setattr__(self, "b", b)
-        red = []
+        red, fracs, rows = [], [], []
         for row in self.P:
             out = []
             for p in row:
@@ -123,7 +190,16 @@ class RationalSystem:
                 num, den = p // g, self.Q // g
                 out.append((num, den, _factor(den)))
             red.append(tuple(out))
+            fracs.append(tuple(PartialFractions.of(*entry) for entry in out))
+            lcm = fmpq_poly([1])
+            for _num, den, _form in out:
+                lcm = lcm * den // lcm.gcd(den)
+            lcm = lcm / lcm.coeffs()[-1]
+            # den divides lcm exactly, so N_ij / D_i is num/den
+            rows.append((lcm, tuple(num * (lcm // den) for num, den, _ in out)))
         object.__setattr__(self, "reduced", tuple(red))
+        object.__setattr__(self, "fractions", tuple(fracs))
+        object.__setattr__(self, "rows", tuple(rows))
 
     @property
     def dim(self) -> int:
@@ -151,6 +227,17 @@ def _shift(poly: fmpq_poly, c: arb) -> list[arb]:
     return arb_poly(poly)(arb_poly([c, 1])).coeffs() or [arb(0)]
 
 
+Rows = list[tuple[list[arb], list[list[arb] | None]]]
+
+
+def _shifted_rows(system: RationalSystem, c: arb) -> Rows:
+    """Each row's (D_i(c+x), N_ij(c+x)) coefficients (None for a zero entry)."""
+    return [
+        (_shift(den, c), [None if num.is_zero() else _shift(num, c) for num in nums])
+        for den, nums in system.rows
+    ]
+
+
 def _growth_radius(q: list[arb]) -> float:
     """u* with sum_{k>=1} |q_k| u^k = |q_0| (where the ball radii of the recurrence grow)."""
     mags = [float(abs(x).mid()) for x in q]
@@ -160,6 +247,8 @@ def _growth_radius(q: list[arb]) -> float:
 
     if not mags[0] > 0:
         return 0.0
+    if len(mags) == 1 or not any(mags[1:]):
+        return math.inf  # a constant denominator: no growth
     # bracket [lo, hi] by halving/doubling (u* is about t0 near t = 0: far below 2^-50)
     hi = 1.0
     while f(hi) < mags[0]:
@@ -201,62 +290,109 @@ class Expansion:
             tv, _ = tail_bounds(self.K, self.s, self.N if n is None else n, eta, self.rho)
             return tv
 
-    def values(self, x: arb, tail: arb, n: int | None = None) -> list[arb]:
-        """y(centre + x) as balls: the series summed to index n (default N), plus [-tail, tail]."""
+    def polys(self) -> list[arb_poly]:
+        """The truncated series of each component, as polynomials in x."""
         if self._polys is None:
             self._polys = [arb_poly(c) for c in self.coeffs]
+        return self._polys
+
+    def values(self, x: arb, tail: arb, n: int | None = None) -> list[arb]:
+        """y(centre + x) as balls: the series summed to index n (default N), plus [-tail, tail]."""
         err = arb(0, tail) if tail.is_finite() else arb("nan")
+        polys = self.polys()
         if n is None or n >= self.N:
-            return [poly(x) + err for poly in self._polys]
-        return [poly.truncate(n + 1)(x) + err for poly in self._polys]
+            return [poly(x) + err for poly in polys]
+        return [poly.truncate(n + 1)(x) + err for poly in polys]
 
-    def values_within(self, x: arb, tol: arb | None, fallback: arb) -> list[arb]:
-        """y(centre + x) with as few terms as keep the proven tail below `tol`.
+    def terms_for(self, reach: arb) -> int:
+        """An index n <= N at which the proven tail at |x| <= reach should be below ``tol``.
 
-        A target close to the centre needs far fewer than N terms; if the shorter sum cannot be
-        proven within `tol`, the full series with the tail `fallback` (valid at this x) is used.
+        A prediction from the majorant's form, rounded up to a multiple of a group size so that
+        targets share truncations; the caller proves the tail at the n it uses.
         """
-        reach = arb(abs(x).upper())
-        if tol is None or not (tol > 0 and self.K > 0):
-            return self.values(x, fallback)
+        if self.tol is None or not (self.tol > 0 and self.K > 0 and self.K.is_finite()):
+            return self.N
         with _low():
-            eta = float((reach / arb(self.rho.lower())).mid())
-            need = float((self.K / tol).log().mid())
-        if not 0 < eta < 0.9:
-            return self.values(x, fallback)
+            eta = float((arb(reach.upper()) / arb(self.rho.lower())).mid())
+            need = float((self.K / self.tol).log().mid())
+        if eta <= 0:
+            return 0
+        if not eta < 0.9:
+            return self.N
         est = float(self.N)
         for _ in range(4):
-            est = (need + self.s * math.log(est + 2) + 1) / -math.log(eta)
+            est = (max(need, 0.0) + self.s * math.log(est + 2) + 1) / -math.log(eta)
             if not math.isfinite(est) or est > self.N:
-                return self.values(x, fallback)
+                return self.N
         n = max(1, math.ceil(est) + 2)
-        if n >= self.N:
-            return self.values(x, fallback)
-        tail = self.tail(reach, n)
-        if not tail <= tol:
-            return self.values(x, fallback)
-        return self.values(x, tail, n)
+        return min(self.N, _GROUP * math.ceil(n / _GROUP))
+
+    def values_at(self, xs: Sequence[arb]) -> list[list[arb]]:
+        """y(centre + x) at every x, each with as few terms as keep the proven tail below tol.
+
+        Dense output: the x that need the same count of terms share one truncation and one tail
+        bound, proven at the largest |x| among them; where a shorter sum cannot be proven within
+        ``tol`` the full series is used, with its proven tail at that |x|.
+        """
+        reaches = [arb(abs(x).upper()) for x in xs]
+        groups: dict[int, list[int]] = {}
+        for i, r in enumerate(reaches):
+            groups.setdefault(self.terms_for(r), []).append(i)
+        out: list[list[arb]] = [[] for _ in xs]
+        for n, members in groups.items():
+            reach = reaches[members[0]]
+            for i in members[1:]:
+                reach = reach.max(reaches[i])
+            use = n
+            tail = self.tail(reach, n) if n < self.N else arb("inf")
+            if not (n < self.N and self.tol is not None and tail <= self.tol):
+                use, tail = self.N, self.tail(reach)
+            polys = self.polys() if use >= self.N else [p.truncate(use + 1) for p in self.polys()]
+            err = arb(0, tail) if tail.is_finite() else arb("nan")
+            for i in members:
+                out[i] = [poly(xs[i]) + err for poly in polys]
+        return out
+
+
+def _peak(k: int, r: arb) -> arb:
+    """An upper bound of beta_k(r) = max_{m>=0} binom(m+k-1, k-1) r^m (inf if unbounded)."""
+    r = arb(r.upper())
+    if k == 1:
+        return arb(1) if r <= 1 else arb("inf")
+    if not r < 1:
+        return arb("inf")
+    # the ratio of consecutive terms, (m+k) r/(m+1), decreases in m: the terms rise, then fall;
+    # the running maximum of the upper bounds covers the peak also where a ratio is unresolved
+    term, best, m = arb(1), arb(1), 0
+    while not (m + k) * r <= m + 1:
+        term *= (m + k) * r / (m + 1)
+        best = best.max(arb(term.upper()))
+        m += 1
+        if m > 100_000:
+            return arb("inf")
+    return arb(best.upper())
 
 
 def _majorant(system: RationalSystem, c: arb, rho: arb) -> arb:
-    """An upper bound B of ||A(c+x)||_inf on |x| = rho (see the module docstring)."""
+    """An upper bound B of ||A_m||_inf rho^m over all m at the centre c (module docstring)."""
     with _low():
+        dist = (arb(abs(c).lower()), arb((1 + c * c).sqrt().lower()))
+        r = arb(rho.upper())
+        if not r > 0:
+            return arb("inf")
         B = arb(0)
-        for row in system.reduced:
+        for row in system.fractions:
             total = arb(0)
-            for num, _den, (lead, a, b) in row:
-                if num.is_zero():
-                    continue
-                dmin = abs(arb(lead))
-                if a:
-                    dmin *= (arb(abs(c).lower()) - rho) ** a
-                if b:
-                    dmin *= (arb((1 + c * c).sqrt().lower()) - rho) ** (2 * b)
-                if not dmin > 0:
-                    return arb("inf")
-                coeffs = _shift(num, c)
-                nmax = sum((abs(p).upper() * rho**k for k, p in enumerate(coeffs)), arb(0))
-                total += nmax / dmin
+            for frac in row:
+                for pole, k, size in frac.parts:
+                    d = dist[pole]
+                    if not d > 0:
+                        return arb("inf")
+                    w = size * _peak(k, r / d) / d**k
+                    total += 2 * w if pole else w  # the pair ±i: one bound for each
+                if frac.poly is not None:
+                    coeffs = _shift(frac.poly, c)
+                    total += max(abs(e).upper() * r**m for m, e in enumerate(coeffs))
             B = B.max(total)
         return arb(B.upper())
 
@@ -269,6 +405,7 @@ def expand(
     reach: arb,
     rho: arb,
     order: int | None = None,
+    rows: Rows | None = None,
 ) -> Expansion:
     """The Taylor expansion at c of the solution with y(c) = y0, good to 2^-bits at |x| <= reach.
 
@@ -284,11 +421,13 @@ def expand(
     reach : arb
         Largest |x| at which the series will be evaluated.
     rho : arb
-        Radius of the circle of the Cauchy bound (must be below the singular distance; if not,
-        the bound is infinite).
+        Radius of the majorant ρ^-m (at most the distance to the nearest pole; beyond it, or
+        at it for a pole of order two or more, the bound is infinite).
     order : int, optional
         Fixed number of coefficients (N + 1); by default chosen and raised until the proven tail
         meets `bits`.
+    rows : optional
+        The shifted row recurrences at c (:func:`_shifted_rows`), if already computed.
 
     Returns
     -------
@@ -304,9 +443,8 @@ def expand(
     ([1.0, 1.0, 0.0, 0.0], True)
     """
     dim = system.dim
-    P = [[_shift(system.P[i][j], c) for j in range(dim)] for i in range(dim)]
-    q = _shift(system.Q, c)
-    inv_q0 = 1 / q[0]
+    rows = _shifted_rows(system, c) if rows is None else rows
+    inv_d0 = [1 / d[0] for d, _ in rows]
     with _low():
         B = _majorant(system, c, rho)
         scale = max((abs(v).upper() for v in y0), default=arb(0))
@@ -314,33 +452,40 @@ def expand(
         eta = float((arb(reach.upper()) / arb(rho.lower())).mid())
     Y = [[v] for v in y0]
     Z = [[arb(0)] for _ in y0]  # Z[i][m] = m y_i[m]
+    hopeless = not (0 < eta < 1) or not B.is_finite() or not all(v.is_finite() for v in y0)
     if order is not None:
         N = max(order - 1, 0)
-    elif not (0 < eta < 1) or not B.is_finite():
-        N = 1
+    elif hopeless:
+        N = 1  # no bound can be proven (or the state is already lost): a NaN-wide result
     else:
         N = terms_for(bits, eta, float(B.mid() * rho.mid()) + 2)
+    # the terms of each row: (coefficients, series) pairs, the denominator's with a minus sign
+    terms = []
+    for i, (d, nums) in enumerate(rows):
+        row = [(num, Y[j]) for j, num in enumerate(nums) if num is not None]
+        terms.append((row, [-x for x in d], Z[i], inv_d0[i]))
     n = 0
     # a cap on the order: past it the expansion is returned with its (large) proven tail, which
     # the caller sees as a wide ball, rather than searched for ever
     n_cap = 8 * N + 1000
+    zero = arb(0)
     while True:
         while n < N:
-            for i in range(dim):
-                acc = arb(0)
-                for j in range(dim):
-                    pij, yj = P[i][j], Y[j]
-                    for k in range(min(n, len(pij) - 1) + 1):
-                        acc += pij[k] * yj[n - k]
-                zi = Z[i]
-                for k in range(1, min(n + 1, len(q) - 1) + 1):
-                    acc -= q[k] * zi[n + 1 - k]
-                z = acc * inv_q0
-                Z[i].append(z)
-                Y[i].append(z / (n + 1))
+            new = []
+            for row, negd, zi, inv in terms:
+                acc = zero
+                for num, yj in row:
+                    for k in range(min(n, len(num) - 1) + 1):
+                        acc += num[k] * yj[n - k]
+                for k in range(1, min(n + 1, len(negd) - 1) + 1):
+                    acc += negd[k] * zi[n + 1 - k]
+                new.append(acc * inv)
             n += 1
+            for i in range(dim):
+                Z[i].append(new[i])
+                Y[i].append(new[i] / n)
         exp = Expansion(c, Y, N, *_exponent_and_constant(B, rho, Y, N), rho, tol)
-        if order is not None or not (0 < eta < 1) or not B.is_finite():
+        if order is not None or hopeless:
             return exp
         if exp.tail(reach) <= tol or n_cap <= N:
             return exp
@@ -358,23 +503,23 @@ def _predicted_terms(Brho: float, eta: float, bits: int) -> float:
 
 
 def _best_rho(system: RationalSystem, c: arb, h: float, R: arb, bits: int) -> arb:
-    """The radius of the Cauchy circle that needs the fewest terms for a step h.
+    """The radius of the majorant that needs the fewest terms for a step h.
 
-    A larger rho makes eta = h/rho smaller but B (the bound of A on the circle) larger, and the
-    exponent s ~ B rho of the majorant costs s log N terms: a few candidates are tried.
+    A larger rho makes eta = h/rho smaller but B (the bound of A's coefficients times rho^m)
+    larger, and the exponent s ~ B rho of the majorant costs s log N terms: a few candidates up
+    to R itself (allowed at a simple pole) are tried.
     """
-    best, best_n = None, math.inf
+    best, best_n = R, math.inf
     r = float(R.mid())
-    for frac in (0.45, 0.55, 0.65, 0.75, 0.85):
-        rho_f = max(frac * r, 1.2 * h)
-        if rho_f >= 0.95 * r:
+    for frac in (1.0, 0.9, 0.8, 0.7, 0.6, 0.5):
+        rho = R if frac == 1.0 else arb(frac * r)
+        if not frac * r > 1.2 * h:
             continue
-        rho = arb(rho_f)
         B = _majorant(system, c, rho)
-        n = _predicted_terms(float((B * rho).mid()), h / rho_f, bits)
+        n = _predicted_terms(float((B * rho).mid()), h / (frac * r), bits)
         if n < best_n:
             best, best_n = rho, n
-    return best if best is not None else arb(min(0.75 * r, 2 * h))
+    return best
 
 
 def _exponent_and_constant(B: arb, rho: arb, Y: list[list[arb]], N: int) -> tuple[int, arb]:
@@ -407,7 +552,7 @@ def taylor_solve(
     x0: arb,
     y0: Sequence[arb],
     targets: Sequence[arb],
-    bits: int,
+    bits: int | tuple[int, int],
     *,
     step: float = 0.35,
     order: int | None = None,
@@ -424,15 +569,16 @@ def taylor_solve(
         Initial values (balls: their radii are carried along).
     targets : sequence of arb
         Where y is wanted, on either side of `x0`, all on one side of the singular point 0.
-    bits : int
-        Truncation error per step, relative to the state there.
+    bits : int or (int, int)
+        Truncation error per step, relative to the state there; a pair gives it for the
+        targets above `x0` and for those below (where an error may be amplified more).
     step : float
         Step length as a fraction of the singular distance R (before the cap by u*).
     order : int, optional
         A fixed number of Taylor coefficients per centre (for tests: too few are caught by
         the bound, which then makes the balls wide).
     rho_ratio : float, optional
-        Use ρ = rho_ratio·R for the Cauchy bound instead of min(0.75 R, 2h) (for tests: a ρ at
+        Use ρ = rho_ratio·R for the majorant instead of the best candidate (for tests: a ρ at
         or below the step makes the bound infinite).
 
     Returns
@@ -455,41 +601,68 @@ def taylor_solve(
     True
     """
     y0 = list(y0)
-    results: dict[int, list[arb]] = {}
+    up_bits, down_bits = (bits, bits) if isinstance(bits, int) else bits
+    results: list[list[arb]] = [[] for _ in targets]
+    sides = []
     for direction in (1, -1):
         idx = [i for i, t in enumerate(targets) if (t > x0 if direction > 0 else not t > x0)]
         idx.sort(key=lambda i: float(targets[i].mid()) * direction)
-        centre, y = x0, y0
-        k = 0
-        while k < len(idx):
-            R = system.singular_distance(centre)
-            q = _shift(system.Q, centre)
-            h = min(step * float(R.mid()), 0.8 * _growth_radius(q))
-            if not h > 0:
-                raise PrecisionLossError(
-                    f"the Taylor integrator cannot step from t = {float(centre.mid()):.3g}"
-                )
-            if rho_ratio is not None:
-                rho = arb(rho_ratio) * R
-            else:
-                rho = _best_rho(system, centre, h, R, bits)
-            # the targets within this step are read off this centre's series
-            j = k
-            while j < len(idx) and abs(float((targets[idx[j]] - centre).mid())) <= h:
-                j += 1
-            last = j == len(idx)
-            nxt = None if last else _dyadic(centre + direction * h)
-            reach = arb(0)
-            for i in idx[k:j]:
-                reach = reach.max(arb(abs(targets[i] - centre).upper()))
-            if nxt is not None:
+        if idx:
+            sides.append((direction, idx))
+    if not sides:
+        return []
+
+    def assign(idx: list[int], k: int, centre: arb, h: float, direction: int) -> tuple[int, bool]:
+        """End of the run idx[k:j] read off this centre (the nearest), and whether it is all."""
+        if float((targets[idx[-1]] - centre).mid()) * direction <= h:
+            return len(idx), True
+        j = k
+        while j < len(idx) and float((targets[idx[j]] - centre).mid()) * direction <= h / 2:
+            j += 1
+        return j, False
+
+    def visit(centre: arb, y: list[arb], jobs: list, nbits: int) -> list:
+        """Expand at `centre`, read off its targets; the states at the next centres."""
+        R = system.singular_distance(centre)
+        rows = _shifted_rows(system, centre)
+        h = min(step * float(R.mid()), 0.8 * min(_growth_radius(d) for d, _ in rows))
+        if not h > 0:
+            raise PrecisionLossError(
+                f"the Taylor integrator cannot step from t = {float(centre.mid()):.3g}"
+            )
+        rho = (
+            arb(rho_ratio) * R if rho_ratio is not None else _best_rho(system, centre, h, R, nbits)
+        )
+        mine: list[int] = []
+        onward = []
+        reach = arb(0)
+        for direction, idx, k in jobs:
+            j, last = assign(idx, k, centre, h, direction)
+            mine += idx[k:j]
+            if not last:
+                nxt = _dyadic(centre + direction * h)
+                onward.append((direction, idx, j, nxt))
                 reach = reach.max(arb(abs(nxt - centre).upper()))
-            exp = expand(system, centre, y, bits, reach, rho, order)
-            tail = exp.tail(reach)
-            for i in idx[k:j]:
-                results[i] = exp.values_within(targets[i] - centre, exp.tol, tail)
-            k = j
-            if nxt is not None:
-                y = exp.values(nxt - centre, tail)
-                centre = nxt
-    return [results[i] for i in range(len(targets))]
+        xs = [targets[i] - centre for i in mine]
+        for x in xs:
+            reach = reach.max(arb(abs(x).upper()))
+        exp = expand(system, centre, y, nbits, reach, rho, order, rows)
+        for i, v in zip(mine, exp.values_at(xs), strict=True):
+            results[i] = v
+        out = []
+        for direction, idx, j, nxt in onward:
+            x = nxt - centre
+            out.append((direction, idx, j, nxt, exp.values(x, exp.tail(arb(abs(x).upper())))))
+        return out
+
+    def side_bits(direction: int) -> int:
+        return up_bits if direction > 0 else down_bits
+
+    # the first centre serves both sides
+    first = visit(x0, y0, [(d, idx, 0) for d, idx in sides], max(side_bits(d) for d, _ in sides))
+    for direction, idx, k, centre, y in first:
+        more = [(direction, idx, k, centre, y)]
+        while more:
+            ((_, _, k, centre, y),) = more
+            more = visit(centre, y, [(direction, idx, k)], side_bits(direction))
+    return results

@@ -1,7 +1,8 @@
 """The ODE method: Taylor integration of the first-order system (17)–(18) in θ, in balls.
 
-A thin adapter over :func:`heundisk.integrate.evaluate` (and :func:`heundisk.integrate.seed`
-for b1, b2, started from their Frobenius series at θ = 0). The balls hold the rounding errors and
+A thin adapter over :func:`heundisk.integrate.enclose` (and :func:`heundisk.integrate.seed`
+for b1, b2, started from their Frobenius series at θ = 0): the balls of b and v0 are handed to
+the front end as they are, certified to the working digits. The balls hold the rounding errors and
 a proven Cauchy-majorant bound of the Taylor truncation error, so the guarantee is ``"proven"``
 (:data:`ODE_GUARANTEE`, which a test keeps equal to :data:`heundisk.integrate.GUARANTEE`).
 """
@@ -13,7 +14,7 @@ from collections.abc import Sequence
 import mpmath
 
 from ..parameters import Disk
-from .base import Method, Start, StateValues, ball_from_digits
+from .base import Method, Start, StateValues, UnresolvedValue
 
 __all__ = ["ODE_GUARANTEE", "OdeMethod"]
 
@@ -49,10 +50,10 @@ class OdeMethod(Method):
     def integrate(
         self, disk: Disk, thetas: Sequence[mpmath.mpf], start: Start, dps: int
     ) -> list[StateValues]:
-        """Balls of b and v0 by :func:`heundisk.integrate.evaluate` from `start`."""
-        from ..integrate import evaluate
+        """Balls of b and v0 by :func:`heundisk.integrate.enclose` from `start`."""
+        from ..integrate import enclose
 
-        b, _, v0 = evaluate(
+        b, v0 = enclose(
             disk,
             list(thetas),
             start.theta0,
@@ -61,7 +62,11 @@ class OdeMethod(Method):
             dps=dps,
             initial_digits=start.digits,
         )
-        return [
-            StateValues(ball_from_digits(x, dps), ball_from_digits(y, dps))
-            for x, y in zip(b, v0, strict=True)
-        ]
+        out = []
+        for x, y in zip(b, v0, strict=True):
+            if x == 0 or y == 0:
+                # a value that vanished to all digits: a relative method cannot vouch for an
+                # exact 0 there (the front end decides with more digits)
+                raise UnresolvedValue("a method returned 0 for a value it should resolve")
+            out.append(StateValues(x, y))
+        return out
