@@ -57,6 +57,7 @@ __all__ = [
     "integrate_motion",
     "rational_system",
     "seed",
+    "seed_point",
 ]
 
 GUARANTEE = "proven"
@@ -602,15 +603,35 @@ def seed(
     """
     from .balls import bits_for, working_precision
 
+    point = seed_point(solution, dps=dps, down_to=down_to)
+    with working_precision(bits_for(dps) + 10):
+        b, v0 = _seed_balls(disk, point, bits_for(dps) + 10)
+    return point, b, v0, dps
+
+
+def seed_point(solution: str, *, dps: int, down_to: object | None = None) -> SeedPoint:
+    """The start of b1 or b2 as :func:`seed` validates it, without computing the state there.
+
+    :func:`evaluate` and :func:`enclose` given the :class:`SeedPoint` compute the state from the
+    Frobenius series at their own working precision; this is for a caller that needs nothing
+    else (the ode method).
+
+    Raises
+    ------
+    ParameterError
+        As :func:`seed`.
+
+    Examples
+    --------
+    >>> str(seed_point("log", dps=20))
+    '2*atan(1/8)'
+    """
     if solution not in ("regular", "log"):
         raise ParameterError("solution", repr(solution), "'regular' or 'log'")
     check_dps(dps)
     if down_to is not None:
         _check_low(down_to, "theta")
-    point = SeedPoint(solution)
-    with working_precision(bits_for(dps) + 10):
-        b, v0 = _seed_balls(disk, point, bits_for(dps) + 10)
-    return point, b, v0, dps
+    return SeedPoint(solution)
 
 
 @dataclass

@@ -83,7 +83,7 @@ from collections.abc import Sequence
 from contextlib import AbstractContextManager
 from dataclasses import dataclass
 
-from flint import acb, acb_poly, acb_series, arb, arb_poly, arb_series, fmpq, fmpq_poly
+from flint import acb, acb_poly, acb_series, arb, arb_poly, arb_series, fmpq, fmpq_poly, fmpz
 
 from .balls import working_precision
 from .errors import PrecisionLossError
@@ -156,7 +156,8 @@ class RationalSystem:
     Each entry P_ij/Q is also kept in lowest terms (``reduced``), with its partial fractions
     (``fractions``) for the majorant: a common factor left in numerator and denominator would
     count a pole that is not there. ``rows`` holds the recurrence of each row in lowest terms,
-    (D_i, (N_i1, ..., N_in)) with A_ij = N_ij / D_i and D_i monic: fewer terms than over Q.
+    (D_i, (N_i1, ..., N_in)) with A_ij = N_ij / D_i, all with integer coefficients: fewer terms
+    than over Q, and at a short dyadic centre every coefficient of the recurrence is short.
 
     Examples
     --------
@@ -194,9 +195,13 @@ class RationalSystem:
             lcm = fmpq_poly([1])
             for _num, den, _form in out:
                 lcm = lcm * den // lcm.gcd(den)
-            lcm = lcm / lcm.coeffs()[-1]
-            # den divides lcm exactly, so N_ij / D_i is num/den
-            rows.append((lcm, tuple(num * (lcm // den) for num, den, _ in out)))
+            # den divides lcm exactly, so N_ij / D_i is num/den; the row is then scaled to
+            # integer coefficients, exact and short at a dyadic centre (cheap products)
+            nums = [num * (lcm // den) for num, den, _ in out]
+            scale = fmpz(1)
+            for poly in (lcm, *nums):
+                scale = scale * poly.denom() // scale.gcd(poly.denom())
+            rows.append((lcm * scale, tuple(num * scale for num in nums)))
         object.__setattr__(self, "reduced", tuple(red))
         object.__setattr__(self, "fractions", tuple(fracs))
         object.__setattr__(self, "rows", tuple(rows))
@@ -277,6 +282,7 @@ class Expansion:
     rho: arb
     tol: arb | None = None  # the truncation error aimed at (None: every sum runs to N)
     _polys: list[arb_poly] | None = None
+    _predict: tuple | None = None
 
     def tail(self, reach: arb, n: int | None = None) -> arb:
         """Upper bound of every component's error at |x| <= reach when summed to index n <= N.
@@ -304,25 +310,37 @@ class Expansion:
             return [poly(x) + err for poly in polys]
         return [poly.truncate(n + 1)(x) + err for poly in polys]
 
-    def terms_for(self, reach: arb) -> int:
+    def _prediction(self) -> tuple[float, float] | None:
+        """(1/rho, ln(K/tol)) as floats, for predicting term counts (None: always N)."""
+        if self._predict is None:
+            if self.tol is None or not (self.tol > 0 and self.K > 0 and self.K.is_finite()):
+                self._predict = ()
+            else:
+                with _low():
+                    inv_rho = float((1 / arb(self.rho.lower())).mid())
+                    need = float((self.K / self.tol).log().mid())
+                self._predict = (inv_rho, max(need, 0.0))
+        return self._predict or None
+
+    def terms_for(self, reach: float) -> int:
         """An index n <= N at which the proven tail at |x| <= reach should be below ``tol``.
 
         A prediction from the majorant's form, rounded up to a multiple of a group size so that
         targets share truncations; the caller proves the tail at the n it uses.
         """
-        if self.tol is None or not (self.tol > 0 and self.K > 0 and self.K.is_finite()):
+        pred = self._prediction()
+        if pred is None:
             return self.N
-        with _low():
-            eta = float((arb(reach.upper()) / arb(self.rho.lower())).mid())
-            need = float((self.K / self.tol).log().mid())
+        eta = reach * pred[0]
         if eta <= 0:
             return 0
         if not eta < 0.9:
             return self.N
         est = float(self.N)
+        log_eta = -math.log(eta)
         for _ in range(4):
-            est = (max(need, 0.0) + self.s * math.log(est + 2) + 1) / -math.log(eta)
-            if not math.isfinite(est) or est > self.N:
+            est = (pred[1] + self.s * math.log(est + 2) + 1) / log_eta
+            if not est <= self.N:
                 return self.N
         n = max(1, math.ceil(est) + 2)
         return min(self.N, _GROUP * math.ceil(n / _GROUP))
@@ -334,10 +352,10 @@ class Expansion:
         bound, proven at the largest |x| among them; where a shorter sum cannot be proven within
         ``tol`` the full series is used, with its proven tail at that |x|.
         """
-        reaches = [arb(abs(x).upper()) for x in xs]
+        reaches = [x.abs_upper() for x in xs]
         groups: dict[int, list[int]] = {}
         for i, r in enumerate(reaches):
-            groups.setdefault(self.terms_for(r), []).append(i)
+            groups.setdefault(self.terms_for(float(r.mid())), []).append(i)
         out: list[list[arb]] = [[] for _ in xs]
         for n, members in groups.items():
             reach = reaches[members[0]]
@@ -350,7 +368,8 @@ class Expansion:
             polys = self.polys() if use >= self.N else [p.truncate(use + 1) for p in self.polys()]
             err = arb(0, tail) if tail.is_finite() else arb("nan")
             for i in members:
-                out[i] = [poly(xs[i]) + err for poly in polys]
+                x = xs[i]
+                out[i] = [poly(x) + err for poly in polys]
         return out
 
 
@@ -444,7 +463,6 @@ def expand(
     """
     dim = system.dim
     rows = _shifted_rows(system, c) if rows is None else rows
-    inv_d0 = [1 / d[0] for d, _ in rows]
     with _low():
         B = _majorant(system, c, rho)
         scale = max((abs(v).upper() for v in y0), default=arb(0))
@@ -458,12 +476,13 @@ def expand(
     elif hopeless:
         N = 1  # no bound can be proven (or the state is already lost): a NaN-wide result
     else:
-        N = terms_for(bits, eta, float(B.mid() * rho.mid()) + 2)
+        # the exponent the induction will need (about B rho); raised below if too few
+        N = terms_for(bits, eta, max(0, math.ceil(float(B.mid() * rho.mid())) - 1))
     # the terms of each row: (coefficients, series) pairs, the denominator's with a minus sign
     terms = []
     for i, (d, nums) in enumerate(rows):
         row = [(num, Y[j]) for j, num in enumerate(nums) if num is not None]
-        terms.append((row, [-x for x in d], Z[i], inv_d0[i]))
+        terms.append((row, [-x for x in d], Z[i], d[0]))
     n = 0
     # a cap on the order: past it the expansion is returned with its (large) proven tail, which
     # the caller sees as a wide ball, rather than searched for ever
@@ -472,24 +491,26 @@ def expand(
     while True:
         while n < N:
             new = []
-            for row, negd, zi, inv in terms:
+            m = n + 1
+            for row, negd, zi, d0 in terms:
                 acc = zero
                 for num, yj in row:
                     for k in range(min(n, len(num) - 1) + 1):
                         acc += num[k] * yj[n - k]
-                for k in range(1, min(n + 1, len(negd) - 1) + 1):
-                    acc += negd[k] * zi[n + 1 - k]
-                new.append(acc * inv)
-            n += 1
+                for k in range(1, min(m, len(negd) - 1) + 1):
+                    acc += negd[k] * zi[m - k]
+                # one division by a short number (d0 is exact at a dyadic centre)
+                new.append(acc / (d0 * m))
+            n = m
             for i in range(dim):
-                Z[i].append(new[i])
-                Y[i].append(new[i] / n)
+                Y[i].append(new[i])
+                Z[i].append(new[i] * m)
         exp = Expansion(c, Y, N, *_exponent_and_constant(B, rho, Y, N), rho, tol)
         if order is not None or hopeless:
             return exp
         if exp.tail(reach) <= tol or n_cap <= N:
             return exp
-        N = min(int(N * 1.25) + 8, n_cap)
+        N = min(int(N * 1.06) + 4, n_cap)
 
 
 def _predicted_terms(Brho: float, eta: float, bits: int) -> float:
@@ -534,8 +555,10 @@ def _exponent_and_constant(B: arb, rho: arb, Y: list[list[arb]], N: int) -> tupl
         K = arb(0)
         rm = arb(1)
         for m in range(N + 1):
-            size = max((abs(Yi[m]).upper() for Yi in Y), default=arb(0))
-            K = K.max(arb(size) * rm / arb(m + 1) ** s)
+            size = Y[0][m].abs_upper()
+            for Yi in Y[1:]:
+                size = size.max(Yi[m].abs_upper())
+            K = K.max(size * rm / arb(m + 1) ** s)
             rm *= rho
         return s, arb(K.upper())
 
@@ -603,10 +626,11 @@ def taylor_solve(
     y0 = list(y0)
     up_bits, down_bits = (bits, bits) if isinstance(bits, int) else bits
     results: list[list[arb]] = [[] for _ in targets]
+    where = [float(t.mid()) for t in targets]  # for planning only: every bound uses the balls
     sides = []
     for direction in (1, -1):
         idx = [i for i, t in enumerate(targets) if (t > x0 if direction > 0 else not t > x0)]
-        idx.sort(key=lambda i: float(targets[i].mid()) * direction)
+        idx.sort(key=lambda i: where[i] * direction)
         if idx:
             sides.append((direction, idx))
     if not sides:
@@ -614,10 +638,11 @@ def taylor_solve(
 
     def assign(idx: list[int], k: int, centre: arb, h: float, direction: int) -> tuple[int, bool]:
         """End of the run idx[k:j] read off this centre (the nearest), and whether it is all."""
-        if float((targets[idx[-1]] - centre).mid()) * direction <= h:
+        c = float(centre.mid())
+        if (where[idx[-1]] - c) * direction <= h:
             return len(idx), True
         j = k
-        while j < len(idx) and float((targets[idx[j]] - centre).mid()) * direction <= h / 2:
+        while j < len(idx) and (where[idx[j]] - c) * direction <= h / 2:
             j += 1
         return j, False
 

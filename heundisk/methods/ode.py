@@ -41,11 +41,14 @@ class OdeMethod(Method):
     backend = "heundisk.integrate (Taylor series of (17)-(18))"
 
     def start(self, disk: Disk, solution: str, dps: int, lowest: mpmath.mpf) -> Start:
-        """b1 or b2 at θ = π/4 by :func:`heundisk.integrate.seed`, with its correct digits."""
-        from ..integrate import seed
+        """b1 or b2 from θs = 2 atan(1/8) (:func:`heundisk.integrate.seed_point`).
 
-        theta0, b0, v00, digits = seed(disk, solution, dps=dps, down_to=lowest)
-        return Start(theta0, b0, v00, digits - 3)
+        The state there is not computed here: :func:`heundisk.integrate.enclose` computes it from
+        the Frobenius series at each working precision it tries (``b0``, ``v00`` are None).
+        """
+        from ..integrate import seed_point
+
+        return Start(seed_point(solution, dps=dps, down_to=lowest), None, None, dps - 3)
 
     def integrate(
         self, disk: Disk, thetas: Sequence[mpmath.mpf], start: Start, dps: int
