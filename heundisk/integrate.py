@@ -307,7 +307,7 @@ def _integrate(
         # against b1' ~ theta^0 or theta); one more power as margin
         growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
     # towards π/2 nothing grows like that: those targets need the guard digits alone
-    extra_up = 8
+    extra_up = 5
     extra = math.ceil(growth) + extra_up
     system = rational_system(disk.alpha, disk.beta, disk.e)
     work = dps
@@ -409,7 +409,7 @@ def evaluate(
         For a tilt below :data:`THETA_MIN` (checked before anything is computed).
     PrecisionLossError
         If the balls stay wider than 10^-dps relative after raising the precision
-        :data:`ATTEMPTS` − 1 times (by 18, 54, 126, 270 guard digits: enough for a value
+        :data:`ATTEMPTS` − 1 times (by 15, 45, 105, 225 guard digits: enough for a value
         10^-100 of the size of its terms, as b is next to one of its zeros).
 
     Examples
