@@ -152,6 +152,19 @@ class _HalfAngle:
         return (1 - self.t * self.t) / (1 + self.t * self.t)
 
 
+class _Angle:
+    """A tilt ball whose sine and cosine are computed once (the generated functions call both)."""
+
+    def __init__(self, theta):
+        self._sc = theta.sin_cos()
+
+    def sin(self):
+        return self._sc[0]
+
+    def cos(self):
+        return self._sc[1]
+
+
 @lru_cache(maxsize=32)
 def rational_system(alpha: Fraction, beta: Fraction, e: Fraction):
     r"""The system (17)–(18) in t = tan(θ/2): d(b, v0)/dt = (P(t)/Q(t)) (b, v0), exactly.
@@ -249,9 +262,10 @@ def _lowest(thetas: Sequence[object]) -> mpmath.mpf:
     the largest alone: the domain is an interval. Any failure is reported as the tilt-by-tilt
     check reports it (the first offending tilt).
     """
-    if all(isinstance(t, mpmath.mpf) and mpmath.isfinite(t) for t in thetas):
+    exact = [t for t in thetas if isinstance(t, mpmath.mpf) and mpmath.isfinite(t)]
+    if len(exact) == len(thetas):
         with mpmath.workdps(20):
-            lo, hi = min(thetas), max(thetas)
+            lo, hi = min(exact), max(exact)
             try:
                 _check_low(hi, "theta")
                 return _check_low(lo, "theta")
@@ -332,13 +346,14 @@ def _integrate(
                 if slope:
                     # db/dθ = m_b b + m_v v; where the two cancel exactly (at a state's own θ0
                     # with a zero slope) the ball only ever shrinks around 0: a zero of db/dθ
-                    m_b = theta_rhs_arb(x, 1, 0, a, bt, e)[0]
-                    m_v = theta_rhs_arb(x, 0, 1, a, bt, e)[0]
+                    angle = _Angle(x)
+                    m_b = theta_rhs_arb(angle, 1, 0, a, bt, e)[0]
+                    m_v = theta_rhs_arb(angle, 0, 1, a, bt, e)[0]
                     db = m_b * b + m_v * v
                     # the size of the terms inside m_b, m_v (they are ratios of polynomials in
                     # α, β, e of this size over D tan θ, D sin θ), for an exact zero of db/dθ
                     # that comes out of cancelling terms as a ball around 0 at every precision
-                    scale = ((abs(b) + abs(v)) * size / x.sin()).upper()
+                    scale = ((abs(b) + abs(v)) * size / angle.sin()).upper()
                     if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
                         db = flint.arb(0)
                 if attempt == ATTEMPTS - 1:

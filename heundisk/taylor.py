@@ -131,21 +131,21 @@ class PartialFractions:
         with working_precision(_PART_PREC):
             if a:
                 # num / (lead (1+t^2)^b) at t = 0: its coefficient of t^(a-k) is c_{0,k}
-                g = arb_series(arb_poly(num).coeffs(), prec=a) / arb_series(
+                at0 = arb_series(arb_poly(num).coeffs(), prec=a) / arb_series(
                     (arb_poly(fmpq_poly([1, 0, 1]) ** b) * arb(lead)).coeffs(), prec=a
                 )
-                coeffs = g.coeffs() + [arb(0)] * a
-                parts += [(0, k, arb(abs(coeffs[a - k]).upper())) for k in range(1, a + 1)]
+                real = at0.coeffs() + [arb(0)] * a
+                parts += [(0, k, arb(abs(real[a - k]).upper())) for k in range(1, a + 1)]
             if b:
                 # num / (lead t^a (t+i)^b) at t = i + u: its coefficient of u^(b-k) is c_{i,k}
                 shift = acb_poly([acb(0, 1), 1])
                 top = acb_poly(num)(shift)
                 bottom = (acb_poly([acb(0, 1), 1]) ** a) * (acb_poly([acb(0, 2), 1]) ** b)
-                g = acb_series(top.coeffs(), prec=b) / acb_series(
+                at_i = acb_series(top.coeffs(), prec=b) / acb_series(
                     (bottom * acb(lead)).coeffs(), prec=b
                 )
-                coeffs = g.coeffs() + [acb(0)] * b
-                parts += [(1, k, arb(abs(coeffs[b - k]).upper())) for k in range(1, b + 1)]
+                cplx = at_i.coeffs() + [acb(0)] * b
+                parts += [(1, k, arb(abs(cplx[b - k]).upper())) for k in range(1, b + 1)]
         return cls(tuple(parts), poly)
 
 
