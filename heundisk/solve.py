@@ -41,11 +41,19 @@ import ast
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import mpmath
 
-from ._numbers import _check_size, as_tilts, check_dps, documented_dps, parse_theta, to_fraction
+from ._numbers import (
+    ExactTilt,
+    _check_size,
+    as_tilts,
+    check_dps,
+    documented_dps,
+    parse_theta,
+    to_fraction,
+)
 from .balls import arb_from_mpf, arb_to_mpf, flint_context, working_precision
 from .errors import ParameterError, PrecisionLossError
 from .methods import REGISTRY, Method, Start
@@ -196,8 +204,6 @@ def _exact_string(text: str) -> tuple | None:
 
 def _exact_form(value: object) -> tuple | None:
     """The tilt as an exact element of Q[π] (a tuple of (power, coefficient)), or None."""
-    from ._numbers import ExactTilt
-
     if isinstance(value, ExactTilt):  # a + b·π known already: no parsing per grid point
         pairs = ((0, value.rational), (1, value.pi_coefficient))
         return tuple((k, c) for k, c in pairs if c)
@@ -254,7 +260,22 @@ class _Tilt:
     point: mpmath.mpf  # the exact binary point the methods see: θ̃ or π − θ̃, in (0, π/2]
     radius: object  # |true point − point| as an arb upper bound (0: exact)
     reflected: bool  # planar disk, θ > π/2: the values come from the basis at π − θ
-    form: tuple | None  # the exact tilt, to recognise θ0 itself
+    source: object  # the tilt as given, for its exact form (to recognise θ0 itself)
+    ball: object = None  # the true point as a ball, for methods that enclose tilts
+
+    @cached_property
+    def form(self) -> tuple | None:
+        """The exact tilt (see :func:`_exact_form`), formed only when a state asks for it."""
+        return _exact_form(self.source)
+
+    def point_ball(self):
+        """An arb ball that contains the true point (π − θ for a reflected tilt)."""
+        if self.ball is None:
+            import flint
+
+            pt = arb_from_mpf(self.point)
+            self.ball = pt if self.radius == 0 else pt + flint.arb(0, self.radius)
+        return self.ball
 
 
 @lru_cache(maxsize=64)
@@ -280,11 +301,66 @@ def _is_exact(form: dict | None, x: mpmath.mpf) -> bool:
     return to_fraction(x, "theta") == form.get(0, 0)
 
 
+def _read_exact_tilt(value: ExactTilt, work: int) -> _Tilt | None:
+    """The short path of :func:`_read_tilt` for a grid point a + b·π below π/2 (None: not one).
+
+    θ̃ is a + b·π rounded to nearest at `work` digits from the same ball as
+    :meth:`~heundisk._numbers.ExactTilt.mpf_at` (so the same binary number); that ball, which
+    holds the true tilt, is kept for the methods that evaluate over balls.
+    """
+    import flint
+    from mpmath.libmp import dps_to_prec
+
+    prec = dps_to_prec(work)
+    with working_precision(prec + 70):
+        ball = value.ball()
+    if ball.rel_accuracy_bits() < prec + 10:
+        return None  # a and b·π cancel: the general path reads it
+    theta = _rounded(ball, prec)
+    # comfortably below π/2 (the general path clamps a rounding above it) and above 0
+    if not 0.0 < float(theta) < 1.5707963267:
+        return None
+    radius = flint.arb(abs(ball - arb_from_mpf(theta)).upper())
+    return _Tilt(theta, ball, theta, radius, False, value, ball)
+
+
+def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
+    """The short path of :func:`_read_tilt` for an mpf below π/2: the tilt is that binary number.
+
+    θ̃ is the mpf rounded to nearest at `work` digits (what :func:`parse_theta` gives); the
+    ball of the true tilt is the mpf itself, exactly.
+    """
+    import flint
+    from mpmath.libmp import dps_to_prec, from_man_exp
+
+    sign, man, exp, _bc = value._mpf_
+    # a tiny or huge mpf, or one next to π/2, takes the general path (float() would not tell)
+    if sign or not man or not 1e-300 < float(value) < 1.5707963267:
+        return None
+    theta = mpmath.mp.make_mpf(from_man_exp(man, exp, dps_to_prec(work), "n"))
+    ball = arb_from_mpf(value)
+    if theta == value:
+        return _Tilt(theta, ball, theta, flint.arb(0), False, value, ball)
+    radius = flint.arb(abs(ball - arb_from_mpf(theta)).upper())
+    return _Tilt(theta, ball, theta, radius, False, value, ball)
+
+
 def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _Tilt:
     import flint
 
     from ._numbers import _PI, _exact_value, _read_tilt_text
 
+    # the two short paths: grid points a + b·π and binary numbers, away from the domain's ends
+    kind = type(value)
+    fast = (
+        _read_exact_tilt(value, work)  # type: ignore[arg-type]
+        if kind is ExactTilt
+        else _read_binary_tilt(value, work)  # type: ignore[arg-type]
+        if kind is mpmath.mpf
+        else None
+    )
+    if fast is not None:
+        return fast
     theta = parse_theta(value, work, name, planar=planar)
     form = _exact_form(value)
     theta_form = None if form is None else dict(form)
@@ -294,9 +370,9 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
         with flint_context(work + 10):
             th = arb_from_mpf(theta)
             if _is_exact(theta_form, theta):
-                return _Tilt(theta, th, theta, flint.arb(0), False, form)
+                return _Tilt(theta, th, theta, flint.arb(0), False, value)
             radius = flint.arb((abs(th) * unit_ball).upper())
-            return _Tilt(theta, th + flint.arb(0, radius), theta, radius, False, form)
+            return _Tilt(theta, th + flint.arb(0, radius), theta, radius, False, value)
     with mpmath.workdps(work):
         unit = mpmath.ldexp(1, 2 - mpmath.mp.prec)  # two units in the last place, relative
         half = _half_pi_down(work)
@@ -329,7 +405,7 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
             pt = arb_from_mpf(point)
             radius = flint.arb((abs(pt) * arb_from_mpf(unit) + arb_from_mpf(slack)).upper())
         ball = th + flint.arb(0, th_rad)
-    return _Tilt(theta, ball, point, radius, reflected, form)
+    return _Tilt(theta, ball, point, radius, reflected, value)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -466,7 +542,11 @@ def _evaluate(
     if state is not None:
         b0, v00 = (arb_from_mpf(x) for x in (solution.b0, solution.v0))
         db0 = _db_from_v0(coef, state.theta, b0, v00)
-        exact_at = [state.form is not None and t.form == state.form for t in tilts]
+        # the same exact tilt rounds to the same θ̃: compare the exact forms only then
+        exact_at = [
+            t.value == state.value and state.form is not None and t.form == state.form
+            for t in tilts
+        ]
     todo = [i for i in range(len(tilts)) if not (exact_at and exact_at[i])]
     out: list[_Values | None] = [None] * len(tilts)
     for i in range(len(tilts)):
@@ -492,13 +572,41 @@ def _evaluate(
     return out  # type: ignore[return-value]
 
 
+def _state_coefficients(coef, solution, state: _Tilt, phi: tuple) -> tuple:
+    """(p, q) with b = p b1 + q b2 through the state, from the basis `phi` at θ0 (Wronskian)."""
+    b0 = arb_from_mpf(solution.b0)
+    db0 = _db_from_v0(coef, state.theta, b0, arb_from_mpf(solution.v0))
+    y1, dy1, y2, dy2 = phi
+    det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
+    return (b0 * dy2 - y2 * db0) / det, (y1 * db0 - b0 * dy1) / det
+
+
+def _combined_values(m, disk, pts, solution, state, coef, work) -> list[tuple] | None:
+    """(b, b') at tilt balls by the method's own sum of p b1 + q b2, or None if it has none."""
+    if state is None:
+        p, q = (1, 0) if solution == "regular" else (0, 1)
+    else:
+        v = m.basis(disk, [state.point_ball()], work)[0]
+        p, q = _state_coefficients(coef, solution, state, (v.b1, v.db1, v.b2, v.db2))
+    return m.combination(disk, [t.point_ball() for t in pts], p, q, work)
+
+
 def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     """(b, b') of the solution at each tilt, from the method's basis."""
+    import flint
+
     halfway = any(t.reflected for t in pts) or (state is not None and state.reflected)
+    balls = m.encloses_tilts
+    if balls and not halfway:
+        # the method takes the tilts as balls and sums the solution itself: no Picard step,
+        # one series per tilt
+        combined = _combined_values(m, disk, pts, solution, state, coef, work)
+        if combined is not None:
+            return combined
     need = [*pts, *([state] if state is not None else [])]
-    points = [t.point for t in need]
+    points: list = [t.point_ball() if balls else t.point for t in need]
     if halfway:
-        points.append(_half_pi_down(work))
+        points.append(flint.arb.pi() / 2 if balls else _half_pi_down(work))
     # b1 alone for the regular solution, b2 alone for the log one (a state or the reflection
     # through pi/2 needs both): b2 costs the hypergeometric method several times b1
     pairs = (True, True)
@@ -509,12 +617,15 @@ def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     else:
         basis = m.basis(disk, points, work)
     matrix = _heun_matrix(disk)
-    import flint
-
     zero = flint.arb(0)
 
     def at(k: int, tilt: _Tilt | None) -> tuple:
         v = basis[k]
+        if balls:  # the method's balls hold the whole tilt ball already
+            z = (zero, zero)
+            one = (v.b1, v.db1) if pairs[0] else z
+            two = (v.b2, v.db2) if pairs[1] else z
+            return one[0], one[1], two[0], two[1]
         r = tilt.radius if tilt is not None else _half_radius(points[k], work)
         A = _shift_matrix(matrix, points[k], r)  # one matrix for both basis functions
         # a pair not asked for stands as exact zeros: its coefficient (p or q) is exactly 0
@@ -540,12 +651,7 @@ def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     if state is None:
         p, q = (1, 0) if solution == "regular" else (0, 1)
         return [(p * b1 + q * b2, p * db1 + q * db2) for b1, db1, b2, db2 in phi]
-    b0 = arb_from_mpf(solution.b0)
-    db0 = _db_from_v0(coef, state.theta, b0, arb_from_mpf(solution.v0))
-    y1, dy1, y2, dy2 = phi[-1]
-    det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
-    p = (b0 * dy2 - y2 * db0) / det
-    q = (y1 * db0 - b0 * dy1) / det
+    p, q = _state_coefficients(coef, solution, state, phi[-1])
     return [(p * b1 + q * b2, p * db1 + q * db2) for b1, db1, b2, db2 in phi[:-1]]
 
 

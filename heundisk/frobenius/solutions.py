@@ -45,8 +45,13 @@ def _coefficient(value: object, name: str) -> Fraction | mpmath.mpf:
     return to_fraction(value, name)
 
 
-def _to_arb(value: Fraction | mpmath.mpf) -> arb:
-    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball
+def _to_arb(value: Fraction | mpmath.mpf | arb) -> arb:
+    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball; a ball
+    # (a coefficient computed in balls, e.g. from a state) is kept with its radius
+    if isinstance(value, arb):
+        return value
+    if isinstance(value, int):
+        return arb(value)
     if isinstance(value, mpmath.mpf):
         return arb_from_mpf(value)
     return arb_from_fraction(value)
@@ -55,8 +60,8 @@ def _to_arb(value: Fraction | mpmath.mpf) -> arb:
 def evaluate_balls(
     exp: Expansions,
     thetas: list[mpmath.mpf | arb],
-    p: Fraction | mpmath.mpf,
-    q: Fraction | mpmath.mpf,
+    p: Fraction | mpmath.mpf | arb,
+    q: Fraction | mpmath.mpf | arb,
 ) -> list[tuple[arb, arb]]:
     """Balls of b = p b1 + q b2 and db/dθ at each θ, at ``exp.prec``.
 
@@ -87,6 +92,11 @@ def evaluate_balls(
                 der = dP(x) + ed
             out.append((val, der * (1 + t * t) / 2))
         return out
+
+
+def working_prec(dps: int) -> int:
+    """The working precision in bits of the first attempt of :func:`evaluate` for `dps` digits."""
+    return (_bits(dps) + _GUARD_BITS + dps // 16 + 31) // 32 * 32
 
 
 def _parse_thetas(values: list[object], prec: int) -> list[mpmath.mpf]:
@@ -206,7 +216,7 @@ def _certified(
     check_dps(dps)
     gamma, delta = _resolve(disk)
     need = _bits(dps) + _CHECK_BITS
-    prec = (_bits(dps) + _GUARD_BITS + dps // 16 + 31) // 32 * 32
+    prec = working_prec(dps)
     raw = list(thetas)
     pb, qb = _coefficient(p, "p"), _coefficient(q, "q")
     results: list[tuple[arb, arb] | None] = [None] * len(raw)

@@ -11,7 +11,8 @@ A method is a class with
   :meth:`Method.integrate` and :meth:`Method.start` (a *state method*: enclosures of the
   particular solution b, v0 through a state; b' follows from (17)).
 
-The methods see only exact binary tilts in (0, π/2] at one working precision; everything else
+The methods see only exact binary tilts in (0, π/2] at one working precision (or, for a method
+that sets :attr:`Method.encloses_tilts`, balls that contain the true tilts); everything else
 — reading the user's tilts, their rounding error, particular solutions, v0 and db/dθ, the
 planar reflection to (π/2, π), cancellation and the zero policy — is done once for all methods
 in :mod:`heundisk.solve`. A fourth method is one new module and one line in
@@ -133,6 +134,12 @@ class Method:
     partial_basis : bool
         True if :meth:`basis` takes ``need`` and computes only the pairs asked for (b1 alone for
         the regular solution: for the hypergeometric method b2 costs several times b1).
+    encloses_tilts : bool
+        True if :meth:`basis` (and :meth:`combination`) take ``flint.arb`` balls that contain
+        the true tilts and return enclosures valid over each whole ball. The front end then
+        hands over the tilts as balls, and does not enclose their rounding itself (the Picard
+        step of :mod:`heundisk.solve`); such a method's balls need not certify ``dps`` digits,
+        since the front end checks every value and asks again with more digits.
     theta_min : str
         Smallest tilt evaluated, an exact expression; ``"0"`` means any θ > 0.
     backend : str
@@ -143,6 +150,7 @@ class Method:
     guarantee: ClassVar[str] = "estimated"
     integrates_state: ClassVar[bool] = False
     partial_basis: ClassVar[bool] = False
+    encloses_tilts: ClassVar[bool] = False
     theta_min: ClassVar[str] = "0"
     backend: ClassVar[str] = ""
 
@@ -161,6 +169,17 @@ class Method:
             If the method cannot enclose a value to about `dps` digits at this precision.
         """
         raise NotImplementedError(f"{self.name} is a state method: use integrate()")
+
+    def combination(
+        self, disk: Disk, thetas: Sequence[flint.arb], p: flint.arb, q: flint.arb, dps: int
+    ) -> list[tuple[flint.arb, flint.arb]] | None:
+        """Enclosures of (b, b') of b = p·b1 + q·b2 at tilt balls, or None if not offered.
+
+        A basis method may sum the combination directly (one series instead of two, for the
+        particular solution of a state); the default returns None and the front end combines
+        the values of :meth:`basis`. Only called when :attr:`encloses_tilts` is true.
+        """
+        return None
 
     def start(self, disk: Disk, solution: str, dps: int, lowest: mpmath.mpf) -> Start:
         """A state of b1 (``"regular"``) or b2 (``"log"``) to start :meth:`integrate` from."""

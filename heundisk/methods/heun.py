@@ -1,8 +1,10 @@
 """The Heun/Frobenius method: series of the Heun form (24) at t = 0 and Taylor continuation.
 
-A thin adapter over :func:`heundisk.frobenius.solutions.evaluate_enclosures`, the certified
-balls behind :func:`heundisk.frobenius.evaluate` (proven tail bounds, tilts enclosed): they are
-passed on as they are, so its guarantee is ``"proven"``.
+A thin adapter over :func:`heundisk.frobenius.solutions.evaluate_balls` (and, for exact
+binary tilts, :func:`~heundisk.frobenius.solutions.evaluate_enclosures`, the certified balls
+behind :func:`heundisk.frobenius.evaluate`): proven tail bounds, tilts taken as balls that
+contain them, so its guarantee is ``"proven"``. It sets ``encloses_tilts``: the front end hands
+it the tilts as balls and it sums p·b1 + q·b2 as one series (:meth:`HeunMethod.combination`).
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ class HeunMethod(Method):
     backend = "heundisk.frobenius (Heun form (24), python-flint balls)"
 
     partial_basis = True
+    encloses_tilts = True
 
     def basis(
         self,
@@ -51,15 +54,56 @@ class HeunMethod(Method):
         :func:`~heundisk.methods.base.ball_from_digits` of rounded values), with no
         rounding to mpf and back.
         """
+        from flint import arb
+
         from ..frobenius.solutions import evaluate_enclosures
 
         none = [(None, None)] * len(thetas)
-        one = evaluate_enclosures(disk, thetas, 1, 0, dps=dps) if need[0] else none
-        two = evaluate_enclosures(disk, thetas, 0, 1, dps=dps) if need[1] else none
+        if any(isinstance(t, arb) for t in thetas):
+            one = self.combination(disk, thetas, 1, 0, dps) if need[0] else none
+            two = self.combination(disk, thetas, 0, 1, dps) if need[1] else none
+        else:
+            one = evaluate_enclosures(disk, thetas, 1, 0, dps=dps) if need[0] else none
+            two = evaluate_enclosures(disk, thetas, 0, 1, dps=dps) if need[1] else none
         return [
             BasisValues(*(None if z is None else _resolved(z) for z in (b1, db1, b2, db2)))
             for (b1, db1), (b2, db2) in zip(one, two, strict=True)
         ]
+
+    def combination(
+        self,
+        disk: Disk,
+        thetas: Sequence[flint.arb | mpmath.mpf],
+        p: object,
+        q: object,
+        dps: int,
+    ) -> list[tuple[flint.arb, flint.arb]]:
+        """Balls of b = p·b1 + q·b2 and db/dθ over tilt balls, summed as one series per region.
+
+        At the working precision of :func:`~heundisk.frobenius.evaluate` for `dps` digits (the
+        expansions are shared with it), without its retry loop: the front end checks the digits
+        of every value and asks again with more. p and q are exact numbers or balls.
+
+        Examples
+        --------
+        >>> import flint
+        >>> from heundisk.balls import working_precision
+        >>> with working_precision(120):
+        ...     th = flint.arb(1) / 3
+        >>> (b, db), = HeunMethod().combination(Disk.thin(), [th], 1, 0, 30)
+        >>> b.rel_accuracy_bits() > 100
+        True
+        """
+        from ..frobenius.continuation import centres_for, expansions
+        from ..frobenius.solutions import evaluate_balls, working_prec
+
+        prec = working_prec(dps)
+        exp = expansions(disk.gamma, disk.delta, prec, centres_for(prec))
+        out = evaluate_balls(exp, list(thetas), p, q)  # type: ignore[arg-type]
+        for b, db in out:
+            if not (b.is_finite() and db.is_finite()):
+                raise PrecisionLossError("a method returned a non-finite value")
+        return out
 
 
 def _resolved(z: flint.arb) -> flint.arb:
