@@ -672,9 +672,11 @@ def format_tilt(theta: mpmath.mpf, dps: int, planar: bool = False) -> str:
     ...     format_tilt(mpmath.mpf("1.6"), 16, planar=True), format_tilt(mpmath.pi, 16, planar=True)
     ('1.6', '3.141592653589793')
     """
-    text = mpmath.nstr(theta, dps)
+    text = decimal_string(theta, dps)  # = mpmath.nstr(theta, dps)
     if "e" in text or "E" in text:
         return text  # tiny: far from the upper end
+    if float(text) < (3.1415926 if planar else 1.5707963):
+        return text  # inside by far more than the rounding of float(): no exact test needed
     q = Fraction(text)
     bound = _PI.num if planar else _HALF_PI.num
     inside = (
@@ -882,3 +884,68 @@ def _reads_exact_tilts(parse):
 # of parse_theta's body and signature merge without touching these lines.
 parse_theta = _reads_exact_tilts(parse_theta)
 __all__ += ["ExactTilt", "exact_tilt"]
+
+
+# ---------------------------------------------------------------------------------------------
+# Decimal strings for tables: mpmath.nstr's digits, without its dispatch
+
+_LOG2_10 = math.log(10, 2)  # the float mpmath's to_digits_exp uses, so the digit counts agree
+
+
+@functools.lru_cache(maxsize=64)
+def _ten_to(k: int) -> int:
+    return 10**k
+
+
+def decimal_string(x: mpmath.mpf, n: int) -> str:
+    """The string ``mpmath.nstr(x, n)``, formed with fewer Python steps (tables print 10⁴ values).
+
+    The same algorithm as mpmath's ``to_str`` (truncation to n + 3 digits, then rounding half up
+    at digit n, fixed-point between 10^min(-n//3, -5) and 10^n, trailing zeros stripped); zero,
+    huge and tiny values go to mpmath itself. A test compares the two on random values.
+
+    Examples
+    --------
+    >>> decimal_string(mpmath.mpf(1) / 3, 5), decimal_string(mpmath.mpf("-1.25e-9"), 3)
+    ('0.33333', '-1.25e-9')
+    """
+    from mpmath.libmp import to_str
+
+    sign, man, exp, bc = x._mpf_
+    if not man or n < 1 or abs(exp + bc) > 3500:
+        return str(to_str(x._mpf_, n))
+    # the digits of |x| truncated to about n + 3 significant ones (mpmath's to_digits_exp)
+    bitprec = int((n + 3) * _LOG2_10) + 10
+    fixprec = max(bitprec - exp - bc, 0)
+    fixdps = int(fixprec / _LOG2_10 + 0.5)
+    offset = exp + fixprec
+    fixed = man << offset if offset >= 0 else man >> -offset
+    digits = str((fixed * _ten_to(fixdps)) >> fixprec)
+    exponent = len(digits) - fixdps - 1
+    # round half up at digit n, carrying through nines
+    if len(digits) > n and digits[n] in "56789":
+        head = digits[:n].rstrip("9")
+        if head:
+            digits = head[:-1] + str(int(head[-1]) + 1) + "0" * (n - len(head))
+        else:
+            digits, exponent = "1" + "0" * (n - 1), exponent + 1
+    else:
+        digits = digits[:n]
+    if min(-(n // 3), -5) < exponent < n:
+        if exponent < 0:
+            digits, split = "0" * (-exponent) + digits, 1
+        else:
+            split = exponent + 1
+            if split > n:
+                digits += "0" * (split - n)
+        exponent = 0
+    else:
+        split = 1
+    text = (digits[:split] + "." + digits[split:]).rstrip("0")
+    if text.endswith("."):
+        text += "0"
+    if sign:
+        text = "-" + text
+    if exponent == 0:
+        return text
+    return f"{text}e+{exponent}" if exponent > 0 else f"{text}e{exponent}"

@@ -346,7 +346,6 @@ def _to_units(table, units, dps: int):
 def _table_text(
     disk, solution, thetas, method, dps, fmt, units=None, errors=False
 ) -> tuple[str, bool]:
-    from ._numbers import format_tilt
     from .solve import METHODS, Table, solve
     from .units import Units
 
@@ -356,9 +355,10 @@ def _table_text(
     tables: dict[str, Table] = {}
     with _progress(len(thetas) * len(methods)) as bar:
         for m in methods:
-            # chunks feed the progress bar; the ODE takes the grid whole, since every chunk would
-            # integrate (and seed) again from theta0
-            chunk = max(1, len(thetas)) if m == "ode" else 64
+            # chunks feed the progress bar when one is shown; the ODE takes the grid whole, since
+            # every chunk would integrate (and seed) again from theta0
+            whole = m == "ode" or bar.disable
+            chunk = max(1, len(thetas)) if whole else 64
             parts = []
             for i in range(0, len(thetas), chunk):
                 parts.append(
@@ -370,10 +370,9 @@ def _table_text(
             tables[m] = _to_units(parts[0], units, dps)
     first = tables[methods[0]]
     columns = ["theta", "b", "db_dtheta", "v0"]
+    # Table.rows() rounds every tilt toward the interior at the domain's end (format_tilt):
+    # every printed tilt reads back
     rows = [list(r) for r in first.rows()]
-    for row, theta in zip(rows, first.theta, strict=True):
-        # rounded toward the interior at the domain's end: every printed tilt reads back
-        row[0] = format_tilt(theta, dps, planar=disk.e == 0)
     ok = True
     if errors:
         columns += ["b_err", "db_dtheta_err", "v0_err"]

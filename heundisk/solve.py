@@ -41,9 +41,11 @@ import ast
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import cached_property, lru_cache
+from functools import lru_cache
 
+import flint
 import mpmath
+from mpmath.libmp import dps_to_prec, from_man_exp
 
 from ._numbers import (
     ExactTilt,
@@ -146,11 +148,12 @@ class Table:
 
     def rows(self) -> list[tuple[str, str, str, str]]:
         """The table as strings rounded to ``dps`` significant digits."""
+        from ._numbers import decimal_string as s  # = mpmath.nstr
         from ._numbers import format_tilt
 
         n, planar = self.dps, self.disk.e == 0
         return [
-            (format_tilt(t, n, planar), mpmath.nstr(b, n), mpmath.nstr(d, n), mpmath.nstr(v, n))
+            (format_tilt(t, n, planar), s(b, n), s(d, n), s(v, n))
             for t, b, d, v in zip(self.theta, self.b, self.db_dtheta, self.v0, strict=True)
         ]
 
@@ -251,31 +254,46 @@ def _poly(node: ast.AST, text: str) -> dict[int, Fraction] | None:
     return None
 
 
-@dataclass
 class _Tilt:
-    """A tilt read at the working precision, and where the methods evaluate for it."""
+    """A tilt read at the working precision, and where the methods evaluate for it.
 
-    value: mpmath.mpf  # θ̃, the tilt as the table shows it
-    theta: object  # θ as an arb ball that holds the true tilt
-    point: mpmath.mpf  # the exact binary point the methods see: θ̃ or π − θ̃, in (0, π/2]
-    radius: object  # |true point − point| as an arb upper bound (0: exact)
-    reflected: bool  # planar disk, θ > π/2: the values come from the basis at π − θ
-    source: object  # the tilt as given, for its exact form (to recognise θ0 itself)
-    ball: object = None  # the true point as a ball, for methods that enclose tilts
+    ``value`` is θ̃, the tilt as the table shows it; ``theta`` an arb ball that holds the true
+    tilt; ``point`` the exact binary point the methods see (θ̃ or π − θ̃, in (0, π/2]);
+    ``radius`` an arb upper bound of |true point − point| (0: exact), formed from ``ball`` on
+    first use when not given; ``reflected`` is true for a planar disk at θ > π/2 (the values come
+    from the basis at π − θ); ``source`` is the tilt as given, for its exact form ``form`` (to
+    recognise θ0 itself); ``ball`` holds the true point, for the methods that enclose tilts.
+    """
 
-    @cached_property
+    __slots__ = ("_form", "_radius", "ball", "point", "reflected", "source", "theta", "value")
+
+    def __init__(self, value, theta, point, radius, reflected, source, ball=None):
+        self.value, self.theta, self.point = value, theta, point
+        self._radius, self.reflected, self.source, self.ball = radius, reflected, source, ball
+        self._form: object = _UNSET
+
+    @property
+    def radius(self):
+        if self._radius is None:  # a short path kept the ball only: the bound from it
+            self._radius = flint.arb(abs(self.ball - arb_from_mpf(self.point)).upper())
+        return self._radius
+
+    @property
     def form(self) -> tuple | None:
         """The exact tilt (see :func:`_exact_form`), formed only when a state asks for it."""
-        return _exact_form(self.source)
+        if self._form is _UNSET:
+            self._form = _exact_form(self.source)
+        return self._form  # type: ignore[return-value]
 
     def point_ball(self):
         """An arb ball that contains the true point (π − θ for a reflected tilt)."""
         if self.ball is None:
-            import flint
-
             pt = arb_from_mpf(self.point)
             self.ball = pt if self.radius == 0 else pt + flint.arb(0, self.radius)
         return self.ball
+
+
+_UNSET = object()
 
 
 @lru_cache(maxsize=64)
@@ -308,9 +326,6 @@ def _read_exact_tilt(value: ExactTilt, work: int) -> _Tilt | None:
     :meth:`~heundisk._numbers.ExactTilt.mpf_at` (so the same binary number); that ball, which
     holds the true tilt, is kept for the methods that evaluate over balls.
     """
-    import flint
-    from mpmath.libmp import dps_to_prec
-
     prec = dps_to_prec(work)
     with working_precision(prec + 70):
         ball = value.ball()
@@ -320,8 +335,7 @@ def _read_exact_tilt(value: ExactTilt, work: int) -> _Tilt | None:
     # comfortably below π/2 (the general path clamps a rounding above it) and above 0
     if not 0.0 < float(theta) < 1.5707963267:
         return None
-    radius = flint.arb(abs(ball - arb_from_mpf(theta)).upper())
-    return _Tilt(theta, ball, theta, radius, False, value, ball)
+    return _Tilt(theta, ball, theta, None, False, value, ball)  # radius: from the ball if asked
 
 
 def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
@@ -330,9 +344,6 @@ def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
     θ̃ is the mpf rounded to nearest at `work` digits (what :func:`parse_theta` gives); the
     ball of the true tilt is the mpf itself, exactly.
     """
-    import flint
-    from mpmath.libmp import dps_to_prec, from_man_exp
-
     sign, man, exp, _bc = value._mpf_
     # a tiny or huge mpf, or one next to π/2, takes the general path (float() would not tell)
     if sign or not man or not 1e-300 < float(value) < 1.5707963267:
@@ -346,8 +357,6 @@ def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
 
 
 def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _Tilt:
-    import flint
-
     from ._numbers import _PI, _exact_value, _read_tilt_text
 
     # the two short paths: grid points a + b·π and binary numbers, away from the domain's ends
@@ -413,16 +422,12 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
 
 
 def _q(x: Fraction):
-    import flint
-
     return _q_at(x, flint.ctx.prec)
 
 
 @lru_cache(maxsize=256)
 def _q_at(x: Fraction, prec: int):
     # the ball of a coefficient at `prec` bits, formed once per precision, not once per tilt
-    import flint
-
     with working_precision(prec):
         return flint.arb(flint.fmpq(x.numerator, x.denominator))
 
@@ -447,6 +452,16 @@ def _v0_from_db(c: tuple, th, b, db):
     k1, k2, k3, _, _, _ = c
     s, co = th.sin_cos()
     return (_q(k1) * co + _q(k2) * s) * b + _q(k3) * s * db
+
+
+def _v0_all(c: tuple, tilts: list, values: list) -> list:
+    """v0 of (17) at every tilt from (b, db/dθ): :func:`_v0_from_db` with its balls formed once."""
+    k1, k2, k3 = (_q(x) for x in c[:3])
+    out = []
+    for t, (b, db) in zip(tilts, values, strict=True):
+        s, co = t.theta.sin_cos()
+        out.append((k1 * co + k2 * s) * b + k3 * s * db)
+    return out
 
 
 def _db_from_v0(c: tuple, th, b, v0):
@@ -482,8 +497,6 @@ def _state_matrix(disk: Disk):
 
 def _shift_matrix(matrix, point: mpmath.mpf, radius):
     """The system's matrix over Θ = point ± radius (None for an exact point), for :func:`_shift`."""
-    import flint
-
     if radius == 0:
         return None
     # the generated coefficients cancel internally like 1/sin²θ near θ = 0: digits to spare
@@ -501,8 +514,6 @@ def _shift(y: tuple, A, radius) -> tuple:
     ball y(point) + [−r, r]·A(Θ)Y. Each component keeps its own scale (a sup-norm Grönwall
     bound would not: b1' ~ θ next to b1 ~ 1 at tiny θ).
     """
-    import flint
-
     if A is None:
         return y
     r = radius
@@ -535,8 +546,6 @@ def _evaluate(
     m: Method, disk: Disk, tilts: list[_Tilt], solution, state: _Tilt | None, work: int
 ) -> list[_Values]:
     """Balls of b, db/dθ, v0 at `tilts`, by method `m` at `work` digits."""
-    import flint
-
     coef = _coefficients(disk)
     exact_at = []  # the user's own state at θ0: returned exactly
     if state is not None:
@@ -562,10 +571,12 @@ def _evaluate(
         values = _state_values(m, disk, pts, solution, state, work)
     else:
         values = _basis_values(m, disk, pts, solution, state, work, coef)
-    for i, (b, v) in zip(todo, values, strict=True):
-        th = tilts[i].theta
-        db = _db_from_v0(coef, th, b, v) if m.integrates_state else v
-        v0 = v if m.integrates_state else _v0_from_db(coef, th, b, db)
+    spins = None if m.integrates_state else _v0_all(coef, pts, values)
+    for j, (i, (b, v)) in enumerate(zip(todo, values, strict=True)):
+        if spins is None:
+            db, v0 = _db_from_v0(coef, tilts[i].theta, b, v), v
+        else:
+            db, v0 = v, spins[j]
         if b == 0 and db == 0:
             v0 = flint.arb(0)  # the trivial solution
         out[i] = _Values(b, db, v0)
@@ -593,8 +604,6 @@ def _combined_values(m, disk, pts, solution, state, coef, work) -> list[tuple] |
 
 def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     """(b, b') of the solution at each tilt, from the method's basis."""
-    import flint
-
     halfway = any(t.reflected for t in pts) or (state is not None and state.reflected)
     balls = m.encloses_tilts
     if balls and not halfway:
@@ -657,8 +666,6 @@ def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
 
 def _half_radius(point: mpmath.mpf, work: int):
     """|π/2 − point| for the point π/2 rounded down at `work` digits."""
-    import flint
-
     with mpmath.workdps(work):
         ulp = arb_from_mpf(mpmath.ldexp(1, 1 - mpmath.mp.prec))
         return flint.arb((abs(arb_from_mpf(point)) * ulp).upper())
@@ -899,15 +906,29 @@ def _check_domain(m: Method, thetas: list, solution, planar: bool) -> None:
 
 def _rounded(x, prec: int) -> mpmath.mpf:
     """The midpoint of the ball `x` rounded to nearest at `prec` bits (= ``+arb_to_mpf(x)``)."""
-    from mpmath.libmp import from_man_exp
-
     man, exp = x.mid().man_exp()
     return mpmath.mp.make_mpf(from_man_exp(int(man), int(exp), prec, "n"))
 
 
-def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
-    import flint
+def _mid_and_error(z, prec: int) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """The midpoint of `z` rounded to nearest at `prec` bits, and a bound of its distance to z.
 
+    The bound is the radius plus the rounding, the latter formed exactly from the integers
+    (what ``arb(z.mid()) − arb_from_mpf(mid)`` gives, without the conversions).
+    """
+    man, exp = z.mid().man_exp()
+    man, exp = int(man), int(exp)
+    mid = from_man_exp(man, exp, prec, "n")
+    sign, mm, ee, _bc = mid
+    low = min(exp, int(ee)) if mm else exp
+    diff = (man << (exp - low)) - (((-mm if sign else mm) << (int(ee) - low)) if mm else 0)
+    err = (z.rad() + flint.arb((int(abs(diff)), low))).upper() if diff else z.rad()
+    em, ex = err.man_exp()
+    make = mpmath.mp.make_mpf
+    return make(mid), make(from_man_exp(int(em), int(ex), prec, "n"))
+
+
+def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
     cols: dict[str, list] = {c: [] for c in ("theta", *COLUMNS)}
     errors: dict[str, list] = {c: [] for c in COLUMNS}
     # rows grouped by working precision (usually one): one pair of contexts per group
@@ -920,15 +941,11 @@ def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
         with mpmath.workdps(work), flint_context(work + 10):
             prec = mpmath.mp.prec
             for k in ks:
-                row_mids, row_errs = [], []
-                for z in done[k][1]:
-                    # kept at the working precision: rows() rounds once for printing, and
-                    # comparisons between methods must not be spoilt by that rounding
-                    mid = _rounded(z.mid(), prec)
-                    err = flint.arb(z.rad()) + abs(flint.arb(z.mid()) - arb_from_mpf(mid))
-                    row_mids.append(mid)
-                    row_errs.append(_rounded(flint.arb(err.upper()), prec))
-                mids[k], errs[k] = row_mids, row_errs
+                # kept at the working precision: rows() rounds once for printing, and
+                # comparisons between methods must not be spoilt by that rounding
+                pairs = [_mid_and_error(z, prec) for z in done[k][1]]
+                mids[k] = [x for x, _ in pairs]
+                errs[k] = [e for _, e in pairs]
     for k, (theta, _balls, _work) in enumerate(done):
         cols["theta"].append(theta)
         for j, col in enumerate(COLUMNS):
