@@ -892,9 +892,11 @@ __all__ += ["ExactTilt", "exact_tilt"]
 _LOG2_10 = math.log(10, 2)  # the float mpmath's to_digits_exp uses, so the digit counts agree
 
 
-@functools.lru_cache(maxsize=64)
 def _ten_to(k: int) -> int:
     return 10**k
+
+
+_FIXED: dict[int, tuple[int, int]] = {}  # fixprec -> (fixdps, 10**fixdps), shared by all calls
 
 
 def decimal_string(x: mpmath.mpf, n: int) -> str:
@@ -915,12 +917,15 @@ def decimal_string(x: mpmath.mpf, n: int) -> str:
     if not man or n < 1 or abs(exp + bc) > 3500:
         return str(to_str(x._mpf_, n))
     # the digits of |x| truncated to about n + 3 significant ones (mpmath's to_digits_exp)
-    bitprec = int((n + 3) * _LOG2_10) + 10
-    fixprec = max(bitprec - exp - bc, 0)
-    fixdps = int(fixprec / _LOG2_10 + 0.5)
+    fixprec = max(int((n + 3) * _LOG2_10) + 10 - exp - bc, 0)
+    known = _FIXED.get(fixprec)
+    if known is None:
+        fixdps = int(fixprec / _LOG2_10 + 0.5)
+        known = _FIXED[fixprec] = (fixdps, _ten_to(fixdps))
+    fixdps, scale = known
     offset = exp + fixprec
     fixed = man << offset if offset >= 0 else man >> -offset
-    digits = str((fixed * _ten_to(fixdps)) >> fixprec)
+    digits = str((fixed * scale) >> fixprec)
     exponent = len(digits) - fixdps - 1
     # round half up at digit n, carrying through nines
     if len(digits) > n and digits[n] in "56789":

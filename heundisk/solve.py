@@ -319,23 +319,43 @@ def _is_exact(form: dict | None, x: mpmath.mpf) -> bool:
     return to_fraction(x, "theta") == form.get(0, 0)
 
 
-def _read_exact_tilt(value: ExactTilt, work: int) -> _Tilt | None:
-    """The short path of :func:`_read_tilt` for a grid point a + b·π below π/2 (None: not one).
+def _read_exact_tilts(values: list, work: int) -> list[_Tilt | None]:
+    """The short path of :func:`_read_tilt` for grid points a + b·π below π/2 (None: not one).
 
     θ̃ is a + b·π rounded to nearest at `work` digits from the same ball as
     :meth:`~heundisk._numbers.ExactTilt.mpf_at` (so the same binary number); that ball, which
-    holds the true tilt, is kept for the methods that evaluate over balls.
+    holds the true tilt, is kept for the methods that evaluate over balls. One precision
+    context for the whole list.
     """
     prec = dps_to_prec(work)
+    make = mpmath.mp.make_mpf
+    out: list[_Tilt | None] = []
     with working_precision(prec + 70):
-        ball = value.ball()
-    if ball.rel_accuracy_bits() < prec + 10:
-        return None  # a and b·π cancel: the general path reads it
-    theta = _rounded(ball, prec)
-    # comfortably below π/2 (the general path clamps a rounding above it) and above 0
-    if not 0.0 < float(theta) < 1.5707963267:
-        return None
-    return _Tilt(theta, ball, theta, None, False, value, ball)  # radius: from the ball if asked
+        for value in values:
+            if type(value) is not ExactTilt:
+                out.append(None)
+                continue
+            ball = value.ball()
+            if ball.rel_accuracy_bits() < prec + 10:
+                out.append(None)  # a and b·π cancel: the general path reads it
+                continue
+            man, exp = ball.mid().man_exp()
+            theta = make(from_man_exp(int(man), int(exp), prec, "n"))
+            # comfortably below π/2 (the general path clamps a rounding above it) and above 0
+            if 0.0 < float(theta) < 1.5707963267:
+                out.append(_Tilt(theta, ball, theta, None, False, value, ball))
+            else:
+                out.append(None)
+    return out
+
+
+def _read_tilts(values: list, work: int, planar: bool) -> list[_Tilt]:
+    """:func:`_read_tilt` of every value, grid points through their short path together."""
+    fast = _read_exact_tilts(values, work) if any(type(v) is ExactTilt for v in values) else None
+    return [
+        t if fast is not None and (t := fast[i]) is not None else _read_tilt(v, work, planar)
+        for i, v in enumerate(values)
+    ]
 
 
 def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
@@ -359,17 +379,16 @@ def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
 def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _Tilt:
     from ._numbers import _PI, _exact_value, _read_tilt_text
 
-    # the two short paths: grid points a + b·π and binary numbers, away from the domain's ends
+    # the short paths: binary numbers and grid points a + b·π, away from the domain's ends
     kind = type(value)
-    fast = (
-        _read_exact_tilt(value, work)  # type: ignore[arg-type]
-        if kind is ExactTilt
-        else _read_binary_tilt(value, work)  # type: ignore[arg-type]
-        if kind is mpmath.mpf
-        else None
-    )
-    if fast is not None:
-        return fast
+    if kind is mpmath.mpf or kind is ExactTilt:
+        fast = (
+            _read_binary_tilt(value, work)  # type: ignore[arg-type]
+            if kind is mpmath.mpf
+            else _read_exact_tilts([value], work)[0]
+        )
+        if fast is not None:
+            return fast
     theta = parse_theta(value, work, name, planar=planar)
     form = _exact_form(value)
     theta_form = None if form is None else dict(form)
@@ -826,7 +845,7 @@ def solve(
         work = max(guard[i] for i in todo) + dps
         try:
             with mpmath.workdps(work), flint_context(work + 10):
-                tilts = [_read_tilt(thetas[i], work, planar) for i in todo]
+                tilts = _read_tilts([thetas[i] for i in todo], work, planar)
                 state = (
                     _read_tilt(solution.theta0, work, planar, "theta0")
                     if isinstance(solution, InitialState)
@@ -913,19 +932,23 @@ def _rounded(x, prec: int) -> mpmath.mpf:
 def _mid_and_error(z, prec: int) -> tuple[mpmath.mpf, mpmath.mpf]:
     """The midpoint of `z` rounded to nearest at `prec` bits, and a bound of its distance to z.
 
-    The bound is the radius plus the rounding, the latter formed exactly from the integers
-    (what ``arb(z.mid()) − arb_from_mpf(mid)`` gives, without the conversions).
+    The bound is the radius plus the rounding of the midpoint, summed exactly in integers and
+    rounded up once to `prec` bits.
     """
     man, exp = z.mid().man_exp()
     man, exp = int(man), int(exp)
     mid = from_man_exp(man, exp, prec, "n")
     sign, mm, ee, _bc = mid
-    low = min(exp, int(ee)) if mm else exp
-    diff = (man << (exp - low)) - (((-mm if sign else mm) << (int(ee) - low)) if mm else 0)
-    err = (z.rad() + flint.arb((int(abs(diff)), low))).upper() if diff else z.rad()
-    em, ex = err.man_exp()
+    rm, re = z.rad().man_exp()
+    rm, re = int(rm), int(re)
+    if mm:
+        low = min(exp, int(ee), re)
+        diff = abs((man << (exp - low)) - ((-int(mm) if sign else int(mm)) << (int(ee) - low)))
+    else:
+        low, diff = min(exp, re), abs(man) << (exp - min(exp, re))
+    total = diff + (rm << (re - low)) if rm else diff
     make = mpmath.mp.make_mpf
-    return make(mid), make(from_man_exp(int(em), int(ex), prec, "n"))
+    return make(mid), make(from_man_exp(total, low, prec, "u"))
 
 
 def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:

@@ -60,4 +60,5 @@ def test_the_comparison_can_fail(monkeypatch):
 
     assert _mismatches(16, half_down) != []
     monkeypatch.setattr(numbers, "_ten_to", lambda k: 10**k // 10)
+    monkeypatch.setattr(numbers, "_FIXED", {})
     assert _mismatches(16) != []
