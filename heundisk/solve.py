@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import ast
 import math
+from collections.abc import MutableMapping
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import lru_cache
@@ -111,7 +112,8 @@ class Table:
 
     The lists hold the midpoints of the balls at the working precision (``dps`` plus guard
     digits); :meth:`rows` rounds them once to ``dps`` digits. ``errors`` holds, per column, an
-    upper bound of the absolute error of each midpoint, worth what ``guarantee`` says.
+    upper bound of the absolute error of each midpoint, worth what ``guarantee`` says; a table made
+    by :func:`solve` forms it from its balls on first access (a mapping like a dict).
     """
 
     disk: Disk
@@ -124,7 +126,7 @@ class Table:
     v0: list[mpmath.mpf]
     backends: dict[str, str] = field(default_factory=dict)
     guarantee: str = "estimated"
-    errors: dict[str, list[mpmath.mpf]] = field(default_factory=dict)
+    errors: MutableMapping[str, list[mpmath.mpf]] = field(default_factory=dict)
 
     def to_numpy(self, dtype: object = float):
         """The columns theta, b, db_dtheta, v0 as an (n, 4) numpy array.
@@ -383,7 +385,7 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
     kind = type(value)
     if kind is mpmath.mpf or kind is ExactTilt:
         fast = (
-            _read_binary_tilt(value, work)  # type: ignore[arg-type]
+            _read_binary_tilt(value, work)
             if kind is mpmath.mpf
             else _read_exact_tilts([value], work)[0]
         )
@@ -951,29 +953,60 @@ def _mid_and_error(z, prec: int) -> tuple[mpmath.mpf, mpmath.mpf]:
     return make(mid), make(from_man_exp(total, low, prec, "u"))
 
 
+class _ErrorBounds(MutableMapping):
+    """:attr:`Table.errors`, formed from the balls on first access.
+
+    A table that is only printed (the command line without ``--errors``) never pays for its
+    error bounds; one that is asked gets the same numbers as if they had been formed at once.
+    """
+
+    def __init__(self, balls: list, precs: list[int]):
+        self._pending: tuple | None = (balls, precs)
+        self._data: dict[str, list] = {}
+
+    def _formed(self) -> dict[str, list]:
+        if self._pending is not None:
+            balls, precs = self._pending
+            self._pending = None
+            rows = [
+                [_mid_and_error(z, p)[1] for z in row] for row, p in zip(balls, precs, strict=True)
+            ]
+            self._data = {col: [r[j] for r in rows] for j, col in enumerate(COLUMNS)}
+        return self._data
+
+    def __getitem__(self, key: str) -> list:
+        return self._formed()[key]
+
+    def __setitem__(self, key: str, value: list) -> None:
+        self._formed()[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self._formed()[key]
+
+    def __iter__(self):
+        return iter(self._formed())
+
+    def __len__(self) -> int:
+        return len(self._formed())
+
+    def __repr__(self) -> str:
+        return repr(self._formed())
+
+
 def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
+    make = mpmath.mp.make_mpf
     cols: dict[str, list] = {c: [] for c in ("theta", *COLUMNS)}
-    errors: dict[str, list] = {c: [] for c in COLUMNS}
-    # rows grouped by working precision (usually one): one pair of contexts per group
-    groups: dict[int, list[int]] = {}
-    for k, (_theta, _balls, work) in enumerate(done):
-        groups.setdefault(work, []).append(k)
-    mids: list = [None] * len(done)
-    errs: list = [None] * len(done)
-    for work, ks in groups.items():
-        with mpmath.workdps(work), flint_context(work + 10):
-            prec = mpmath.mp.prec
-            for k in ks:
-                # kept at the working precision: rows() rounds once for printing, and
-                # comparisons between methods must not be spoilt by that rounding
-                pairs = [_mid_and_error(z, prec) for z in done[k][1]]
-                mids[k] = [x for x, _ in pairs]
-                errs[k] = [e for _, e in pairs]
-    for k, (theta, _balls, _work) in enumerate(done):
+    b, db, v0 = cols["b"], cols["db_dtheta"], cols["v0"]
+    precs = []
+    for theta, balls, work in done:
+        # kept at the working precision: rows() rounds once for printing, and comparisons
+        # between methods must not be spoilt by that rounding
+        prec = dps_to_prec(work)
+        precs.append(prec)
         cols["theta"].append(theta)
-        for j, col in enumerate(COLUMNS):
-            cols[col].append(mids[k][j])
-            errors[col].append(errs[k][j])
+        for col, z in zip((b, db, v0), balls, strict=True):
+            man, exp = z.mid().man_exp()
+            col.append(make(from_man_exp(int(man), int(exp), prec, "n")))
     versions = {"mpmath": mpmath.__version__, "python-flint": flint.__version__}
     versions["method"] = m.backend
     if m.integrates_state:
@@ -984,10 +1017,10 @@ def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
         m.name,
         dps,
         cols["theta"],
-        cols["b"],
-        cols["db_dtheta"],
-        cols["v0"],
+        b,
+        db,
+        v0,
         backends=versions,
         guarantee=m.guarantee,
-        errors=errors,
+        errors=_ErrorBounds([balls for _t, balls, _w in done], precs),
     )

@@ -99,7 +99,7 @@ class HeunMethod(Method):
 
         prec = working_prec(dps)
         exp = expansions(disk.gamma, disk.delta, prec, centres_for(prec))
-        out = evaluate_balls(exp, list(thetas), p, q)  # type: ignore[arg-type]
+        out = evaluate_balls(exp, list(thetas), p, q)
         for b, db in out:
             if not (b.is_finite() and db.is_finite()):
                 raise PrecisionLossError("a method returned a non-finite value")
