@@ -502,16 +502,44 @@ def _heun_matrix(disk: Disk):
     return matrix
 
 
-def _state_matrix(disk: Disk):
-    """The matrix of (17)–(18) solved for (b', v0'), from the generated right-hand side."""
-    from .equations._numeric import theta_rhs_arb
+def _state_coefficients_exact(disk: Disk) -> tuple[Fraction, ...]:
+    r"""Exact coefficients of the matrix of (17)–(18) for (b', v0') (see :func:`_state_matrix`).
 
-    a, bt, e = (_q(Fraction(x)) for x in (disk.alpha, disk.beta, disk.e))
+    With :math:`D = \beta e^2 + 4\alpha(\beta+1)` and :math:`N = 4\beta(\beta+1)`:
+    :math:`D A_{11} \sin\theta = -2(D - N/2)\cos\theta - 2\beta e \sin\theta`,
+    :math:`D A_{12} \sin\theta = N`,
+    :math:`D A_{21} \sin\theta = 8\alpha(\beta+1) - N + 2\beta e^2
+    + (N - \beta e^2 - 4\alpha\beta)\sin^2\theta + 4\beta e \sin\theta\cos\theta` and
+    :math:`D A_{22} \sin\theta = 2\beta e \sin\theta - N\cos\theta`: the generated right-hand
+    side (:func:`heundisk.equations._numeric.theta_rhs_arb`) gathered by hand; a test checks the
+    two agree.
+    """
+    a, bt, e = Fraction(disk.alpha), Fraction(disk.beta), Fraction(disk.e)
+    D = bt * e**2 + 4 * a * (bt + 1)
+    N = 4 * bt * (bt + 1)
+    return (
+        -2 * (D - N / 2) / D,  # A11: cos θ / sin θ
+        -2 * bt * e / D,  # A11: 1
+        N / D,  # A12: 1 / sin θ
+        (8 * a * (bt + 1) - N + 2 * bt * e**2) / D,  # A21: 1 / sin θ
+        (N - bt * e**2 - 4 * a * bt) / D,  # A21: sin θ
+        4 * bt * e / D,  # A21: cos θ
+        2 * bt * e / D,  # A22: 1
+        -N / D,  # A22: cos θ / sin θ
+    )
+
+
+def _state_matrix(disk: Disk):
+    """The matrix of (17)–(18) solved for (b', v0'), with exact coefficients (few ball products)."""
+    c = [_q(x) for x in _state_coefficients_exact(disk)]
 
     def matrix(th):
-        c0 = theta_rhs_arb(th, 1, 0, a, bt, e)
-        c1 = theta_rhs_arb(th, 0, 1, a, bt, e)
-        return ((c0[0], c1[0]), (c0[1], c1[1]))
+        s, co = th.sin_cos()
+        cot, csc = co / s, 1 / s
+        return (
+            (c[0] * cot + c[1], c[2] * csc),
+            (c[3] * csc + c[4] * s + c[5] * co, c[6] + c[7] * cot),
+        )
 
     return matrix
 
