@@ -44,7 +44,7 @@ lint: $(STAMP)
 	$(BIN)/mypy
 
 bench: $(STAMP)
-	$(BIN)/python benchmarks/bench_issue13.py
+	$(BIN)/python benchmarks/bench_issue13.py --readme
 	$(BIN)/python benchmarks/bench_frobenius.py
 	$(BIN)/python benchmarks/bench_motion.py
 

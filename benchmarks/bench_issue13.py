@@ -151,29 +151,12 @@ def vars_of(state: InitialState) -> tuple:
 
 
 def one_point(dps: int, method: str, timeout: float) -> str:
-    """Seconds for b, db/dθ (and v0) at θ = 1.2 in a fresh process (cold), or '> timeout'.
-
-    Through solve() (b, db/dθ, v0) where it accepts `dps`; at 10 000 digits solve() and the
-    tilt reader refuse the guard digits above 10 000 (issue 14), so the row calls
-    heundisk.frobenius.evaluate with θ given as an mpf (b, db/dθ of 0.7 b1 − 0.3 b2).
-    """
-    if dps + 10 <= 10000:
-        code = (
-            "import time; from heundisk import Disk; from heundisk.solve import solve; "
-            f"t = time.perf_counter(); solve(Disk.euler_toy(), ['1.2'], method={method!r}, "
-            f"dps={dps}); print(time.perf_counter() - t)"
-        )
-    else:
-        code = (
-            "import time, mpmath\n"
-            "from heundisk import Disk\n"
-            "from heundisk.frobenius import evaluate\n"
-            f"with mpmath.workdps({dps + 100}):\n"
-            "    th = mpmath.mpf(12) / 10\n"
-            "t = time.perf_counter()\n"
-            f"evaluate(Disk.euler_toy(), [th], '0.7', '-0.3', dps={dps})\n"
-            "print(time.perf_counter() - t)\n"
-        )
+    """Seconds for b, db/dθ and v0 at θ = 1.2 through solve() in a fresh process (cold)."""
+    code = (
+        "import time; from heundisk import Disk; from heundisk.solve import solve; "
+        f"t = time.perf_counter(); solve(Disk.euler_toy(), ['1.2'], method={method!r}, "
+        f"dps={dps}); print(time.perf_counter() - t)"
+    )
     try:
         out = subprocess.run(
             [sys.executable, "-c", code], capture_output=True, text=True, timeout=timeout
@@ -260,22 +243,43 @@ def rows(quick: bool) -> list[tuple[str, str, str, str]]:
     return out
 
 
+README = os.path.join(HERE, os.pardir, "README.md")
+START, END = "<!-- bench_issue13: start -->", "<!-- bench_issue13: end -->"
+
+
+def write_readme(header: str, table: list[str]) -> None:
+    """Put this run's table between the markers of README.md's Speed section."""
+    with open(README, encoding="utf-8") as f:
+        text = f.read()
+    i, j = text.index(START), text.index(END)
+    block = "\n".join([START, header, "", *table, END])
+    with open(README, "w", encoding="utf-8") as f:
+        f.write(text[:i] + block + text[j + len(END) :])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="skip the 3000 and 10000 digit points")
-    args = ap.parse_args()
-    print(
-        f"# issue 13 speed table, {time.strftime('%Y-%m-%d %H:%M %Z')}; {platform.machine()}, "
-        f"{os.cpu_count()} cores (shared, load average {os.getloadavg()[0]:.1f}); "
-        f"Python {platform.python_version()}; disk {DISK}"
+    ap.add_argument(
+        "--readme", action="store_true", help="write the table into README.md's Speed section"
     )
+    args = ap.parse_args()
+    import flint
+
+    header = (
+        f"The run of {time.strftime('%Y-%m-%d %H:%M %Z')}: {platform.machine()}, "
+        f"{os.cpu_count()} cores (shared; load average {os.getloadavg()[0]:.1f} at the start), "
+        f"CPython {platform.python_version()}, python-flint {flint.__version__}, "
+        f"mpmath {mpmath.__version__}; disk {DISK.describe()['name']}, state {STATE.describe()}."
+    )
+    print("# issue 13 speed table. " + header)
     table = rows(args.quick)
-    print("| job | measured | target | ratio in this run |")
-    print("|---|---|---|---|")
-    for r in table:
-        print("| " + " | ".join(r) + " |")
-    print()
-    print(profile_line())
+    lines = ["| job | measured | target | ratio in this run |", "|---|---|---|---|"]
+    lines += ["| " + " | ".join(r) + " |" for r in table]
+    lines += ["", profile_line() + "."]
+    print("\n".join(lines))
+    if args.readme:
+        write_readme(header, lines)
 
 
 if __name__ == "__main__":
