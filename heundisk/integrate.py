@@ -260,8 +260,18 @@ def _lowest(thetas: Sequence[object]) -> mpmath.mpf:
 
     Exact binary tilts (mpf, as the front end passes them) are checked through the smallest and
     the largest alone: the domain is an interval. Any failure is reported as the tilt-by-tilt
-    check reports it (the first offending tilt).
+    check reports it (the first offending tilt). A ball (flint.arb) counts by its lower end.
     """
+    import flint
+
+    from .balls import arb_to_mpf
+
+    if any(isinstance(t, flint.arb) for t in thetas):
+        # tilt balls (from a front end that has validated them): their lower ends
+        with mpmath.workdps(20):
+            thetas = [
+                arb_to_mpf(flint.arb(t.lower())) if isinstance(t, flint.arb) else t for t in thetas
+            ]
     exact = [t for t in thetas if isinstance(t, mpmath.mpf) and mpmath.isfinite(t)]
     if len(exact) == len(thetas):
         with mpmath.workdps(20):
@@ -301,12 +311,13 @@ def _integrate(
     initial_digits: int | None,
     requested: int | None,
     slope: bool,
+    certify: bool = True,
 ) -> tuple[list, list, list]:
     """Balls of b, db/dθ (if `slope`, else an empty list) and v0, each certified to `dps` digits.
 
     The working precision is raised (:data:`ATTEMPTS` tries) until every ball certifies; at the
     last try a ball that holds 0 and is below 10^-dps of the size of the state there is a zero
-    (an exact 0). Then PrecisionLossError.
+    (an exact 0). Then PrecisionLossError. With ``certify=False`` the first try is returned.
     """
     import flint
 
@@ -368,7 +379,7 @@ def _integrate(
                     dbs.append(db)
                 bs.append(b)
                 vs.append(v)
-        if ok:
+        if ok or not certify:
             return bs, dbs, vs
         extra, extra_up = extra * 2 + 10, extra_up * 2 + 10
     asked = dps if requested is None else requested
@@ -459,12 +470,20 @@ def enclose(
     *,
     dps: int = 30,
     initial_digits: int | None = None,
+    certify: bool = True,
 ) -> tuple[list, list]:
     """Balls of b and v0 at every tilt (as :func:`evaluate`, without db/dθ and the rounding).
 
     Each ball is certified to `dps` digits or is an exact 0 (a value that vanishes to all
     digits at the last working precision tried, as in :func:`evaluate`). For a caller that
     works in balls (the ode method, whose front end forms db/dθ itself from b and v0).
+
+    A tilt may also be a ball (flint.arb) that contains the true tilt: its values are then
+    enclosed over the whole ball (the series is evaluated on the ball of t = tan(θ/2), with
+    its proven tail at the ball's farthest point), so a caller need not enclose the rounding
+    of its tilts itself. Such a ball is as wide as the tilt's makes it at any precision:
+    with ``certify=False`` the balls of one working precision (`dps` plus guard digits) are
+    returned as they are, for a caller that checks every value itself and asks again.
 
     Examples
     --------
@@ -477,7 +496,9 @@ def enclose(
     check_dps(dps)
     if not thetas:
         return [], []
-    bs, _, vs = _integrate(disk, thetas, theta0, b0, v00, dps, initial_digits, None, slope=False)
+    bs, _, vs = _integrate(
+        disk, thetas, theta0, b0, v00, dps, initial_digits, None, slope=False, certify=certify
+    )
     return bs, vs
 
 

@@ -171,3 +171,35 @@ def test_ode_method_table_against_heun_on_a_dense_grid():
         for col in ("b", "db_dtheta", "v0"):
             for x, y in zip(getattr(got, col), getattr(ref, col), strict=True):
                 assert abs(x - y) <= abs(y) * mpmath.mpf(10) ** -30
+
+
+def _tilt_ball_values():
+    with working_precision(bits_for(60)):
+        ball = arb("1.2") + arb(0, arb("1e-30").abs_upper())
+        b, v = integrate.enclose(Disk.euler_toy(), [ball], "1", 1, "1/2", dps=40, certify=False)
+    return b[0], v[0]
+
+
+def _ends():
+    ref = solve(Disk.euler_toy(), ["1.2-1e-30", "1.2+1e-30"], solution=STATE, method="heun", dps=60)
+    return list(zip(ref.b, ref.v0, strict=True))
+
+
+def test_a_tilt_ball_is_enclosed_whole():
+    # the tilt given as a ball 1.2 ± 1e-30: b and v0 over the whole ball, both ends inside,
+    # and no wider than the variation over the ball (|b'| 1e-30 ~ 1e-30) requires
+    b, v = _tilt_ball_values()
+    with working_precision(bits_for(80)):
+        for rb, rv in _ends():
+            assert b.contains(arb_from_mpf(rb)) and v.contains(arb_from_mpf(rv))
+    assert b.rad() < 1e-28 and v.rad() < 1e-28
+
+
+def test_a_tilt_ball_read_at_its_midpoint_misses_its_ends(monkeypatch):
+    # break it: evaluate at the midpoint of each tilt ball only. One end (at least) is missed.
+    real = integrate._tilt_balls
+    monkeypatch.setattr(integrate, "_tilt_balls", lambda ts: [arb(x.mid()) for x in real(ts)])
+    b, _ = _tilt_ball_values()
+    with working_precision(bits_for(80)):
+        inside = [b.contains(arb_from_mpf(rb)) for rb, _ in _ends()]
+    assert not all(inside)
