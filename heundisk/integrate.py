@@ -9,8 +9,9 @@ the real line are the zeros of sin θ (the determinant of (17)–(18) is :math:`
 Two integrators, both independent of the 2F1 forms and of the analytic continuation of (24):
 
 * arbitrary precision — :func:`evaluate`, a Taylor method in ball arithmetic
-  (:mod:`heundisk.taylor`) with a **proven** bound on the truncation error (a Cauchy majorant of
-  the system's coefficients, see :mod:`heundisk.taylor`), so every returned digit is proven
+  (:mod:`heundisk.taylor`) with a **proven** bound on the truncation error (a majorant of the
+  system's coefficients from their partial fractions, see :mod:`heundisk.taylor`), read off
+  the nearest expansion centre at every tilt (dense output), so every returned digit is proven
   (guarantee :data:`GUARANTEE`). It integrates the system in the variable t = tan(θ/2), in
   which :math:`M\,d\theta/dt = 2M/(1+t^2)` is rational with poles only at t = 0, ±i
   (:func:`rational_system` builds it exactly from the generated right-hand side);

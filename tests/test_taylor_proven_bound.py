@@ -74,7 +74,7 @@ def test_without_the_bound_too_few_terms_would_pass_wrong_digits(monkeypatch):
     assert any(missed)
 
 
-def test_a_cauchy_circle_inside_the_step_is_caught():
+def test_a_majorant_circle_inside_the_step_is_caught():
     # rho = 0.2 R below the step 0.35 R: eta > 1, no bound exists and none is pretended
     (b, v), *_ = _balls(Disk.euler_toy(), rho_ratio=0.2)
     assert not (b.is_finite() and v.is_finite())

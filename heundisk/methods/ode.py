@@ -1,9 +1,10 @@
 """The ODE method: Taylor integration of the first-order system (17)–(18) in θ, in balls.
 
-A thin adapter over :func:`heundisk.integrate.enclose` (and :func:`heundisk.integrate.seed`
-for b1, b2, started from their Frobenius series at θ = 0): the balls of b and v0 are handed to
-the front end as they are, certified to the working digits. The balls hold the rounding errors and
-a proven Cauchy-majorant bound of the Taylor truncation error, so the guarantee is ``"proven"``
+A thin adapter over :func:`heundisk.integrate.enclose` (b1, b2 start at
+:func:`heundisk.integrate.seed_point`, from their Frobenius series at θ = 0): the balls of b and
+v0 are handed to the front end as they are, certified to the working digits. The balls hold the
+rounding errors and a proven majorant bound of the Taylor truncation error (from the partial
+fractions of the system's coefficients), so the guarantee is ``"proven"``
 (:data:`ODE_GUARANTEE`, which a test keeps equal to :data:`heundisk.integrate.GUARANTEE`).
 """
 
