@@ -5,9 +5,11 @@ rational coefficients, :math:`Q = \ell\, t^a (1+t^2)^b`, so that the only singul
 t = 0 and t = ±i (:class:`RationalSystem` checks this form exactly). At a centre c the Taylor
 coefficients of y follow, row by row, from :math:`D_i(c+x)\, y_i'(x) = \sum_j N_{ij}(c+x)\,
 y_j(x)` (:math:`D_i` the least common denominator of row i of A in lowest terms, of the same
-form as Q), a recurrence of ``deg D_i + 1`` terms, computed in ball arithmetic (python-flint
-``arb``), so rounding is accounted for rigorously; every value read off the truncated series has
-the proven bound of the truncation error below added to its radius.
+form as Q, the row scaled to integer coefficients: at a short dyadic centre every coefficient
+of the recurrence is then exact and short, and a product with it cheap), a recurrence of
+``deg D_i + 1`` terms, computed in ball arithmetic (python-flint ``arb``), so rounding is
+accounted for rigorously; every value read off the truncated series has the proven bound of
+the truncation error below added to its radius.
 
 **The majorant.** Each entry of A, in lowest terms, is its polynomial part plus its principal
 parts at its poles p ∈ {0, i, −i}:
@@ -69,9 +71,12 @@ grow at most like :math:`u_*^{-n}`, :math:`\sum_{k\ge1} |d_{i,k}| u_*^k = |d_{i,
 over the rows). The step h is the smaller of ``step`` R and 0.8 :math:`u_*`, so that both the
 series and its rounding errors decay along the step; ρ is the candidate in (1.2h, R] that
 predicts the fewest terms. Every target is read off the series of its nearest centre (so at
-|x| ≲ h/2), summed to the fewest terms whose proven tail, at the largest |x| of the targets
-sharing that count, is below the tolerance; the series is summed in full only for the next
-centre, at distance h. The order N is chosen per centre from the wanted bits (about
+|x| ≲ h/2; the last centre of a side takes every target within h), one centre serving the
+targets on both sides of the start. A target is summed to a predicted number of terms
+(rounded up to a multiple of ``_GROUP``, shared by the targets that predict it), kept only if
+the proven tail at the largest |x| of that group is below the tolerance, else the whole
+series with its proven tail there; the series is summed in full for the next centre, at
+distance h. The order N is chosen per centre from the wanted bits (about
 bits·ln 2/ln(ρ/h) terms) and raised until the proven tail there is below
 :math:`2^{-\text{bits}}` of the state at the centre.
 """
