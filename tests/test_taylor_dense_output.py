@@ -15,7 +15,14 @@ import pytest
 from flint import arb, arb_poly, arb_series
 
 from heundisk import Disk, integrate, taylor
-from heundisk.balls import arb_from_mpf, bits_for, certifies, theta_ball, working_precision
+from heundisk.balls import (
+    arb_from_mpf,
+    arb_to_mpf,
+    bits_for,
+    certifies,
+    theta_ball,
+    working_precision,
+)
 from heundisk.solve import InitialState, solve
 
 DISKS = {"thin": Disk.thin(), "euler-toy": Disk.euler_toy()}
@@ -203,3 +210,21 @@ def test_a_tilt_ball_read_at_its_midpoint_misses_its_ends(monkeypatch):
     with working_precision(bits_for(80)):
         inside = [b.contains(arb_from_mpf(rb)) for rb, _ in _ends()]
     assert not all(inside)
+
+
+def test_ode_method_hands_on_its_balls_tighter_than_digits():
+    # OdeMethod.integrate returns enclose's balls as they are: each holds heun's value at twice
+    # the precision, and is narrower than the ball of its digits (ball_from_digits)
+    from heundisk.methods.base import Start, ball_from_digits
+    from heundisk.methods.ode import OdeMethod
+
+    disk, dps = Disk.euler_toy(), 25
+    with mpmath.workdps(dps + 10):
+        points = [mpmath.mpf(1) / 3, mpmath.mpf("1.2")]
+    vals = OdeMethod().integrate(disk, points, Start("1", 1, "1/2"), dps)
+    ref = solve(disk, points, solution=STATE, method="heun", dps=2 * dps)
+    with working_precision(bits_for(2 * dps + 10)):
+        for v, rb, rv in zip(vals, ref.b, ref.v0, strict=True):
+            assert v.b.contains(arb_from_mpf(rb)) and v.v0.contains(arb_from_mpf(rv))
+            with mpmath.workdps(dps):
+                assert v.b.rad() < ball_from_digits(+arb_to_mpf(v.b), dps).rad()
