@@ -1,29 +1,40 @@
-r"""Vectorized float64 tables of b = p b1 + q b2, db/dθ and the spin v0 (numpy, same continuation).
+r"""Vectorized float64 tables of b = p b1 + q b2, db/dθ and the spin v0 (numpy polynomials in θ).
 
-The expansions of :mod:`~heundisk.frobenius.continuation` are built once per disk at 128 bits on
-a finer set of centres (ratio η = 1/32). On each region the series of b1 and of b2 are truncated
-separately, at the first index n0 whose remainder, :math:`\sum_{m>n_0}^{N} |a_m| h^m` plus the
-proven tail beyond N (:func:`~heundisk.frobenius.bounds.tail_bounds`), is below
-:math:`2^{-56}` of the size of the terms :math:`\sum_m |a_m| h^m` (h the region's radius; likewise
-for the derivative): about 13 terms remain. A solution p b1 + q b2 combines the two tables in
-float64, so it is within :math:`2^{-56}` of :math:`|p| S_1 + |q| S_2`, and a new state costs no
-ball arithmetic.
+Eq. (21), :math:`b'' + 3\cot\theta\, b' - (\gamma + \delta\cot\theta)\, b = 0`, has no singular
+point in θ but θ = kπ: around a centre θ0 in (0, π/2] its solutions are power series in
+y = θ − θ0 of radius θ0. The float64 path therefore evaluates, on each of some 50 regions
+:math:`|\theta - \theta_0| \le \kappa\,\theta_0` (κ = :data:`KAPPA`) between
+θ = :data:`THETA_FROBENIUS` and π/2, three polynomials in y with float64 coefficients:
 
-On each ordinary region three polynomials in x = t − t0 (t = tan(θ/2)) are formed exactly, in
-balls, before rounding their coefficients to float64:
+* b itself, from the Taylor recurrence of (21) multiplied by sin θ,
+  :math:`\sin\theta\, b'' + 3\cos\theta\, b' - (\gamma\sin\theta + \delta\cos\theta)\, b = 0`,
+  run in balls (128 bits) from b and db/dθ at θ0 given by the ball path
+  (:func:`~heundisk.frobenius.solutions.evaluate_enclosures`, proven enclosures);
+* db/dθ, the derivative of that series;
+* v0, from the generated linear relation ``v0_from_db`` of :mod:`heundisk.equations._numeric`,
+  :math:`v_0 = A\, b\cos\theta + B\, b\sin\theta + C\, b_\theta\sin\theta`
+  (:func:`spin_coefficients`), formed as a product of series in balls: no sine, cosine, tangent
+  or division per point.
 
-* b itself, :math:`P(x)`;
-* db/dθ :math:`= \tfrac12 (1+t^2) P'(x)`;
-* :math:`W = (1+t^2)\, v_0 = (A(1-t^2) + 2Bt) P + C t (1+t^2) P'`, from the generated linear
-  relation ``v0_from_db`` of :mod:`heundisk.equations._numeric`,
-  :math:`v_0 = A\, b\cos\theta + B\, b \sin\theta + C\, b_\theta \sin\theta`, with
-  :math:`\cos\theta = (1-t^2)/(1+t^2)`, :math:`\sin\theta = 2t/(1+t^2)`.
+Each series (of b1 and of b2 separately) is computed to about 90 bits and economized on its
+region (Chebyshev, degree lowered while the dropped Chebyshev coefficients stay below
+:math:`2^{-56}` of the size of the terms :math:`\sum_k |a_k| h^k`, h the region's half-width):
+about 12 coefficients remain. A solution p b1 + q b2 combines the two tables in float64, so its
+truncation is within :math:`2^{-56}` of :math:`|p| S_1 + |q| S_2`, and a new state costs no ball
+arithmetic. A point costs its region's search (one ``searchsorted`` on sorted input, a radix
+sort otherwise), the powers :math:`y^k` of a cache-sized block and one matrix product of those
+powers with the 3 × (n + 1) coefficients. y = θ − θ0 is exact in float64 (θ and θ0 within a
+factor 2), so the only roundings are those of the coefficients and of the sums (a few ulp of the
+size of the terms; measured against the 50-digit path in the tests and the benchmark, not proven).
 
-They are evaluated together as one matrix product, the 3 × (n0+3) coefficients times the powers
-:math:`x^k` of a cache-sized block of points, so a point costs about n0 + 3 multiplications for
-its powers, a tan and a division. The Frobenius region near t = 0 (few points of a table) is
-evaluated with the logarithm explicitly. The float64 errors are the rounding of θ/2 → tan and of
-the sums (a few ulp of the size of the terms; measured in the tests and the benchmark).
+Below θ = :data:`THETA_FROBENIUS` (3 % of a uniform grid) the Frobenius form in t = tan(θ/2)
+is evaluated with its logarithm explicitly, from the exact coefficients of
+:mod:`~heundisk.frobenius.recurrence`.
+
+When a disk's tables are built they are **checked**: at both ends and the centre of every region,
+and at two points of the Frobenius region, the float64 tables are compared with the ball path
+(an independent method: the continuation in t of :mod:`~heundisk.frobenius.continuation`) and a
+disagreement above :math:`2^{-49}` of the size of the terms raises ``RuntimeError``.
 
 Float64 cannot hold b2 ≈ 4/θ² and its derivative ≈ −8/θ³ below θ ≈ 1e-102: a solution with a
 b2 part (q ≠ 0) is refused below θ = 1e-100 (:class:`~heundisk.errors.ParameterError`), never
@@ -34,65 +45,76 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache, lru_cache
 from typing import Any
 
+import mpmath
 import numpy as np
-from flint import arb, arb_poly, fmpq
+from flint import arb, arb_mat, arb_poly, fmpq, fmpq_mat
 
 from .._numbers import to_fraction
-from ..balls import arb_from_fraction, working_precision
+from ..balls import working_precision
 from ..errors import ParameterError
 from ..parameters import Disk
-from . import bounds
-from .continuation import _SLACK, design, expansions
+from .recurrence import log_series, regular_series
 
-__all__ = ["FAST_CENTRES", "THETA_MIN_LOG", "evaluate_float64", "evaluate_float64_spin"]
+__all__ = [
+    "KAPPA",
+    "THETA_FROBENIUS",
+    "THETA_MIN_LOG",
+    "evaluate_float64",
+    "evaluate_float64_spin",
+    "region_design",
+    "spin_coefficients",
+]
 
-#: Centres of the float64 path: many of them, each series short.
-FAST_CENTRES = design(Fraction(1, 32))
+#: Half-width of a region over its centre θ0 (the distance to the singular point θ = 0).
+KAPPA = 1 / 16
+#: The widest region (half-width in θ): higher up, regions are narrower than κ θ0 and their
+#: polynomials shorter, so that the points of a uniform grid cost fewer multiplications.
+HALF_WIDTH = 1 / 256
+#: Below this tilt the Frobenius form in t = tan(θ/2) is used (its log and 1/t² explicit).
+THETA_FROBENIUS = 1 / 128
 #: Below this tilt a solution with a b2 part overflows float64 (db2/dθ ≈ −8/θ³).
 THETA_MIN_LOG = 1e-100
 _PREC = 128
-_BITS = 56
-_BLOCK = 4096
+_BITS = 56  # truncation of every series, relative to the size of its terms
+_SERIES_BITS = 90  # where the Taylor series are cut before economization
+_CHECK_BITS = 49  # the build's check against the ball path
+_CHECK_DPS = 30
+_FROB_TERMS = 40  # exact Frobenius coefficients computed (t <= 0.004: t^40 < 1e-95)
+_BLOCK = 16384
+_HALF_PI = math.pi / 2  # the double just below π/2: the largest tilt accepted
 
 
-def _truncation(K, s: int, N: int, eta, R) -> int:
-    """The smallest n <= N whose proven tail is below 2^-_BITS K (value and derivative)."""
-    two = 2.0**-_BITS
-    for n in range(4, N + 1):
-        tv, td = bounds.tail_bounds(K, s, n, eta, R)
-        if float(tv.abs_upper()) <= two * float(K) and float(td.abs_upper()) * float(
-            R
-        ) <= two * float(K):
-            return n
-    return N
+@lru_cache(maxsize=1)
+def region_design() -> tuple[tuple[float, float, float], ...]:
+    """(lo, hi, θ0) of every ordinary region, from THETA_FROBENIUS up to the double below π/2.
 
+    Geometric from the top: θ0 = hi/(1 + κ) rounded to a multiple of 2^-30 (exact in binary),
+    lo = 2θ0 − hi, so that each region has |θ − θ0| <= κ θ0. A point belongs to the region
+    with lo < θ <= hi.
 
-def _cut(coeffs: list[arb], sizes: list[arb], h: arb, tv: arb, td: arb) -> int:
-    """The smallest n0 whose remainder (computed terms, then the proven tail) is below 2^-_BITS.
-
-    Relative to the size of the terms Σ |p u_m| h^m + |q v_m| h^m, for the value and for the
-    derivative (Σ m |a_m| h^(m-1)); all sums are upper bounds in balls.
+    Examples
+    --------
+    >>> d = region_design()
+    >>> d[0][0] == THETA_FROBENIUS and d[-1][1] == math.pi / 2
+    True
+    >>> all(max(hi - c, c - lo) <= KAPPA * c * (1 + 1e-8) for lo, hi, c in d)
+    True
     """
-    N = len(coeffs) - 1
-    tol = arb(2) ** -_BITS
-    hp = [arb(1)]
-    for _ in range(N):
-        hp.append(hp[-1] * h)
-    size_v = sum((sizes[m] * hp[m] for m in range(N + 1)), arb(0))
-    size_d = sum((m * sizes[m] * hp[m - 1] for m in range(1, N + 1)), arb(0))
-    rest_v, rest_d = tv, td  # remainders beyond index n, from the top down
-    cuts = [N]
-    for n in range(N, 0, -1):
-        if not (rest_v <= tol * size_v and rest_d <= tol * size_d):
-            break
-        cuts.append(n)
-        a = abs(coeffs[n]).upper()
-        rest_v = (rest_v + a * hp[n]).abs_upper()
-        rest_d = (rest_d + n * a * hp[n - 1]).abs_upper()
-    return cuts[-1]
+    out = []
+    hi = _HALF_PI
+    while hi > THETA_FROBENIUS:
+        if hi <= THETA_FROBENIUS * (1 + KAPPA) / (1 - KAPPA):
+            c, lo = (hi + THETA_FROBENIUS) / 2, THETA_FROBENIUS
+        else:
+            c = max(hi / (1 + KAPPA), hi - HALF_WIDTH)
+            lo = max(2 * c - hi, THETA_FROBENIUS)
+        c = math.ldexp(round(math.ldexp(c, 30)), -30)
+        out.append((lo, hi, c))
+        hi = lo
+    return tuple(reversed(out))
 
 
 class _Trig:
@@ -138,65 +160,269 @@ def spin_coefficients(alpha: Fraction, beta: Fraction, e: Fraction) -> tuple[arb
         return A, B, C
 
 
-def _floats(p: arb_poly, n: int) -> np.ndarray:
-    c = p.coeffs()
-    out = np.zeros(n)
-    out[: len(c)] = [float(x.mid()) for x in c]
+def _sin_cos_series(theta0: arb, n: int) -> tuple[list[arb], list[arb]]:
+    """The first n Taylor coefficients in y of sin(θ0 + y) and cos(θ0 + y)."""
+    s0, c0 = theta0.sin(), theta0.cos()
+    cyc_s, cyc_c = (s0, c0, -s0, -c0), (c0, -s0, -c0, s0)
+    s, c = [], []
+    fact = arb(1)
+    for k in range(n):
+        if k:
+            fact *= k
+        s.append(cyc_s[k % 4] / fact)
+        c.append(cyc_c[k % 4] / fact)
+    return s, c
+
+
+def theta_series(
+    s: list[arb], c: list[arb], gamma: arb, delta: arb, b0: arb, db0: arb, n: int
+) -> list[arb]:
+    r"""Taylor coefficients :math:`a_0..a_{n-1}` in y = θ − θ0 of the solution of (21) with b0, db0.
+
+    From (21) times sin θ, the coefficient of :math:`y^m`,
+
+    .. math::
+
+        \sum_{k=0}^{m} \big[s_k (j+2)(j+1) a_{j+2} + 3 c_k (j+1) a_{j+1}
+        - (\gamma s_k + \delta c_k) a_j\big]_{j=m-k} = 0,
+
+    solved for :math:`a_{m+2}` (its factor is :math:`s_0 (m+2)(m+1)`, s0 = sin θ0 > 0);
+    `s`, `c` are the coefficients of sin(θ0 + y), cos(θ0 + y).
+
+    Examples
+    --------
+    The thin disk (γ = 10/3, δ = 0) at θ0 = π/2 with b = 1, b' = 0: b'' = γ b there.
+
+    >>> from flint import arb
+    >>> s, c = _sin_cos_series(arb.pi() / 2, 4)
+    >>> a = theta_series(s, c, arb(10) / 3, arb(0), arb(1), arb(0), 4)
+    >>> round(float((2 * a[2]).mid()), 12)
+    3.333333333333
+    """
+    g = [gamma * s[k] + delta * c[k] for k in range(n)]
+    a = [b0, db0]
+    d1 = [arb(0), db0]  # j a_j
+    d2 = [arb(0), arb(0)]  # j (j-1) a_j
+    for m in range(n - 2):
+        acc = sum((g[k] * a[m - k] for k in range(m + 1)), arb(0))
+        acc -= 3 * sum((c[k] * d1[m - k + 1] for k in range(m + 1)), arb(0))
+        acc -= sum((s[k] * d2[m - k + 2] for k in range(1, m + 1)), arb(0))
+        j = m + 2
+        am = acc / (s[0] * (j * (j - 1)))
+        a.append(am)
+        d1.append(j * am)
+        d2.append(acc / s[0])
+    return a[:n]
+
+
+def _times(u: list[arb], v: list[arb], n: int) -> list[arb]:
+    """The first n coefficients of the product of two series."""
+    c = (arb_poly(u) * arb_poly(v)).coeffs()
+    return [*c[:n], *([arb(0)] * max(0, n - len(c)))]
+
+
+@cache
+def _chebyshev(n: int, prec: int) -> tuple[arb_mat, arb_mat]:
+    """(W, T) as ball matrices: W[i, k] with z^k = Σ_i W[i, k] T_i(z), T[k, i] = [z^k] T_i.
+
+    Every entry is an integer or a dyadic rational, exact in balls of `prec` bits.
+    """
+    T = [[1], [0, 1]]
+    for i in range(2, n):
+        nxt = [0, *(2 * x for x in T[i - 1])]
+        for k, x in enumerate(T[i - 2]):
+            nxt[k] -= x
+        T.append(nxt)
+    W = [[fmpq(0)] * n for _ in range(n)]
+    for k in range(n):
+        for j in range(k // 2 + 1):
+            i = k - 2 * j
+            W[i][k] = fmpq(math.comb(k, j), 2 ** (k - 1) if i else 2**k)
+    Tm = [[fmpq(T[i][k]) if k < len(T[i]) else fmpq(0) for i in range(n)] for k in range(n)]
+    with working_precision(prec):
+        return (
+            arb_mat(fmpq_mat(n, n, [x for row in W for x in row])),
+            arb_mat(fmpq_mat(n, n, [x for row in Tm for x in row])),
+        )
+
+
+def _economize(series: list[list[arb]], h: arb) -> tuple[list[list[arb]], list[float]]:
+    """Each series lowered on |y| <= h within 2^-_BITS of its size: (coefficients in y, sizes).
+
+    With z = y/h, the coefficients a_k h^k are written in Chebyshev polynomials T_i(z); the
+    highest are dropped while their absolute sum, plus an estimate of the Taylor tail beyond
+    the series (twice its last two terms: the terms fall faster than by half), stays below
+    2^-_BITS of the size of the terms Σ |a_k| h^k. |T_i| <= 1 on the region.
+    """
+    n = max(len(a) for a in series)
+    W, T = _chebyshev(n, _PREC)
+    hp = [arb(1)]
+    for _ in range(n - 1):
+        hp.append(hp[-1] * h)
+    cols = [[a[k] * hp[k] if k < len(a) else arb(0) for k in range(n)] for a in series]
+    Q = arb_mat(n, len(series), [cols[j][k] for k in range(n) for j in range(len(series))])
+    CH = W * Q
+    keep = []
+    sizes = []
+    for j, a in enumerate(series):
+        q = cols[j][: len(a)]
+        size = sum((abs(x).upper() for x in q), arb(0))
+        limit = size * arb(2) ** -_BITS
+        rest, deg = 2 * (abs(q[-1]).upper() + abs(q[-2]).upper()), n - 1
+        while deg > 0:
+            nxt = rest + abs(CH[deg, j]).upper()
+            if not nxt < limit:
+                break
+            rest, deg = nxt, deg - 1
+        keep.append(deg)
+        sizes.append(float(size.upper()))
+    width = max(keep) + 1
+    CHt = arb_mat(
+        n,
+        len(series),
+        [CH[i, j] if i <= keep[j] else arb(0) for i in range(n) for j in range(len(series))],
+    )
+    Z = T * CHt
+    out = [[Z[k, j] / hp[k] for k in range(width)] for j in range(len(series))]
+    return out, sizes
+
+
+def _series_terms(ratio: float) -> int:
+    """Taylor terms on a region of half-width ratio·θ0 (ratio^n below 2^-_SERIES_BITS, plus 6)."""
+    return math.ceil(_SERIES_BITS / math.log2(1 / ratio)) + 6
+
+
+def _region_polys(
+    theta0: arb, h: arb, consts: tuple, start: list[tuple[arb, arb]], n: int
+) -> tuple[list[list[list[arb]]], list[list[float]]]:
+    """Economized b, db/dθ and v0 of b1 and of b2 on one region (from b, db/dθ at θ0)."""
+    gamma, delta, A, B, C = consts
+    s, c = _sin_cos_series(theta0, n)
+    series = []
+    for b0, db0 in start:
+        a = theta_series(s, c, gamma, delta, b0, db0, n)
+        da = [(k + 1) * a[k + 1] for k in range(n - 1)]
+        bc, bs, ds = _times(a, c, n - 1), _times(a, s, n - 1), _times(da, s, n - 1)
+        w = [A * bc[k] + B * bs[k] + C * ds[k] for k in range(n - 1)]
+        series += [a, da, w]
+    polys, sizes = _economize(series, h)
+    return [polys[:3], polys[3:]], [sizes[:3], sizes[3:]]
+
+
+def _floats(rows: list[list[arb]], width: int) -> np.ndarray:
+    out = np.zeros((len(rows), width))
+    for i, r in enumerate(rows):
+        out[i, : len(r)] = [float(x.mid()) for x in r]
     return out
 
 
-def _polys(t0: arb, coeffs: list[arb], spin: tuple[arb, arb, arb]) -> list[arb_poly]:
-    """b, db/dθ and W = (1 + t²) v0 as exact polynomials in x = t − t0, from b's coefficients."""
-    A, B, C = spin
-    P = arb_poly(coeffs)
-    T = arb_poly([t0, 1])  # t = t0 + x
-    Q = 1 + T * T
-    dP = P.derivative()
-    return [P, Q * dP * arb(0.5), (A * (1 - T * T) + 2 * B * T) * P + C * T * Q * dP]
+def _frobenius_table(gamma: Fraction, delta: Fraction) -> tuple[np.ndarray, float]:
+    """[c, c', D, D'] as float64 coefficients in t, truncated for t <= tan(THETA_FROBENIUS/2).
+
+    b1 = c(t), b2 = C c(t) ln t + D(t)/t² with the exact coefficients of the recurrences; each
+    row is cut where its remaining terms at t_F fall below 2^-_BITS of the size of its terms
+    (the coefficients grow at most like a power of k: the radius is 1, t_F ≈ 0.016).
+    """
+    c = regular_series(gamma, delta, _FROB_TERMS)
+    C, d = log_series(gamma, delta, _FROB_TERMS, c)
+    rows = [c, [k * x for k, x in enumerate(c)][1:], d, [k * x for k, x in enumerate(d)][1:]]
+    tf = math.tan(THETA_FROBENIUS / 2) * (1 + 2**-20)
+    cut = 1
+    for r in rows:
+        terms = [abs(float(x)) * tf**k for k, x in enumerate(r)]
+        size, rest, n = sum(terms), 0.0, len(r) - 1
+        while n > 0 and rest + terms[n] < 2.0**-_BITS * size:
+            rest += terms[n]
+            n -= 1
+        cut = max(cut, n + 1)
+    table = np.zeros((4, cut))
+    for i, r in enumerate(rows):
+        m = min(cut, len(r))
+        table[i, :m] = [float(x) for x in r[:m]]
+    return table, float(C)
 
 
 @lru_cache(maxsize=16)
 def _basis_tables(disk: Disk) -> dict:
-    """Float64 coefficients of b1 and of b2 on every region (each truncated by its own size)."""
-    exp = expansions(disk.gamma, disk.delta, _PREC, FAST_CENTRES)
-    spin = spin_coefficients(disk.alpha, disk.beta, disk.e)
-    with working_precision(_PREC):
-        fr = exp.frob
-        n0 = _truncation(max(fr.K1, fr.K2), fr.s, fr.N, fr.eta, fr.eta * 0 + 1)
-        c, d = arb_poly(fr.c.coeffs()[: n0 + 1]), arb_poly(fr.d.coeffs()[: n0 + 1])
-        frob = np.stack([_floats(P, n0 + 1) for P in (c, c.derivative(), d, d.derivative())])
-        regions = []
-        for oc in exp.centres:
-            h = arb_from_fraction(max(oc.t0 - oc.lo, oc.hi - oc.t0) * (1 + _SLACK))
-            polys = []
-            for u, K in ((oc.b1, oc.K1), (oc.b2, oc.K2)):
-                coeffs = u.coeffs()
-                sizes = [abs(a).abs_upper() for a in coeffs]
-                tv, td = bounds.tail_bounds(K, oc.s, oc.N, oc.eta, oc.t0b)
-                n = _cut(coeffs, sizes, h, tv, td)
-                polys.append(_polys(oc.t0b, coeffs[: n + 1], spin))
-            rows = max(P.length() for ps in polys for P in ps)
-            M1, M2 = (np.stack([_floats(P, rows) for P in ps]) for ps in polys)
-            regions.append((float(oc.t0), M1, M2))
-        return {
-            "cuts": np.array(exp.cuts),
-            "C": float(fr.C.mid()),
-            "frob": frob,
-            "regions": regions,
-            "spin": tuple(float(x.mid()) for x in spin),
-        }
+    """Float64 coefficients of b1 and of b2 on every region (each truncated by its own size).
 
-
-@lru_cache(maxsize=64)
-def _tables(disk: Disk, p: float, q: float) -> dict:
-    """The tables of p b1 + q b2: the basis tables combined in float64 (one rounding more).
-
-    Each basis function was truncated within 2^-56 of the size of its own terms, so the
-    combination is within 2^-56 of |p| S1 + |q| S2, the size of the terms of b.
+    Built in balls, then checked against the ball path (:func:`_check_tables`).
     """
-    base = _basis_tables(disk)
+    from .solutions import evaluate_enclosures
+
+    design = region_design()
+    spin = spin_coefficients(disk.alpha, disk.beta, disk.e)
+    centres = [mpmath.mpf(c) for _, _, c in design]
+    start = [evaluate_enclosures(disk, centres, p, q, dps=_CHECK_DPS) for p, q in ((1, 0), (0, 1))]
     regions = []
-    for t0, M1, M2 in base["regions"]:
+    with working_precision(_PREC):
+        g = arb(fmpq(disk.gamma.numerator, disk.gamma.denominator))
+        dl = arb(fmpq(disk.delta.numerator, disk.delta.denominator))
+        consts = (g, dl, *spin)
+        for j, (lo, hi, c) in enumerate(design):
+            half = max(hi - c, c - lo)
+            h = arb(half) * (1 + arb(2) ** -30)
+            n = _series_terms(half / c)
+            basis, sizes = _region_polys(arb(c), h, consts, [start[0][j], start[1][j]], n)
+            width = max(len(p) for ps in basis for p in ps)
+            M1, M2 = (_floats(ps, width) for ps in basis)
+            regions.append((c, M1, M2, np.array(sizes)))
+    frob, C = _frobenius_table(disk.gamma, disk.delta)
+    tables = {
+        "lows": np.array([lo for lo, _, _ in design]),
+        "C": C,
+        "frob": frob,
+        "regions": regions,
+        "spin": tuple(float(x.mid()) for x in spin),
+    }
+    _check_tables(disk, tables)
+    return tables
+
+
+def _check_tables(disk: Disk, tables: dict) -> None:
+    """The float64 tables of b1 and b2 against the ball path at the ends and centres of regions.
+
+    Raises ``RuntimeError`` where b, db/dθ or v0 differ by more than 2^-_CHECK_BITS of the
+    size of the terms of the region (in the Frobenius region: of |b| + |θ b'| for b,
+    |b'| + |b/θ| for b'), so that a wrong table can never be used.
+    """
+    from .solutions import evaluate_enclosures
+
+    design = region_design()
+    pts = [THETA_FROBENIUS / 2, THETA_FROBENIUS * 0.99]
+    owner = [-1, -1]
+    for j, (lo, hi, c) in enumerate(design):
+        pts += [math.nextafter(lo, 2.0), c, hi]
+        owner += [j, j, j]
+    th = np.array(pts)
+    A, B, C = spin_coefficients(disk.alpha, disk.beta, disk.e)
+    spin = tables["spin"]
+    for k, (p, q) in enumerate(((1, 0), (0, 1))):
+        ref = evaluate_enclosures(disk, [mpmath.mpf(x) for x in pts], p, q, dps=_CHECK_DPS)
+        got = _evaluate(_combine(tables, float(p), float(q)), th, float(p), float(q))
+        for i, (x, (b, db)) in enumerate(zip(pts, ref, strict=True)):
+            with working_precision(_PREC):
+                t = arb(x)
+                v = A * b * t.cos() + B * b * t.sin() + C * db * t.sin()
+            rb, rd, rv = (float(y.mid()) for y in (b, db, v))
+            sizes: tuple[float, ...]
+            if owner[i] < 0:
+                sb, sd = abs(rb) + abs(x * rd), abs(rd) + abs(rb / x)
+                sizes = (sb, sd, (abs(spin[0]) + abs(spin[1])) * sb + abs(spin[2]) * sd)
+            else:
+                sizes = tuple(tables["regions"][owner[i]][3][k])
+            for g_, r_, s_ in zip(got[:, i], (rb, rd, rv), sizes, strict=True):
+                if not abs(g_ - r_) <= 2.0**-_CHECK_BITS * s_:
+                    raise RuntimeError(
+                        f"float64 table of b{k + 1} disagrees with the ball path at "
+                        f"theta = {x!r}: {g_!r} against {r_!r}"
+                    )
+
+
+def _combine(base: dict, p: float, q: float) -> dict:
+    """The tables of p b1 + q b2: the basis tables combined in float64 (one rounding more)."""
+    regions = []
+    for t0, M1, M2, _ in base["regions"]:
         M = p * M1 if q == 0 else q * M2 if p == 0 else p * M1 + q * M2
         used = np.flatnonzero(np.any(M != 0, axis=0))
         rows = int(used[-1]) + 1 if used.size else 1
@@ -204,24 +430,38 @@ def _tables(disk: Disk, p: float, q: float) -> dict:
     return {**base, "regions": regions}
 
 
-def _powers_times(M: np.ndarray, x: np.ndarray, V: np.ndarray, out: np.ndarray) -> None:
-    """out = M @ [x^0, x^1, ...]: all of a block's polynomials in one matrix product.
+@lru_cache(maxsize=64)
+def _tables(disk: Disk, p: float, q: float) -> dict:
+    """The tables of p b1 + q b2 (cached per state).
+
+    Each basis function was truncated within 2^-56 of the size of its own terms, so the
+    combination is within 2^-56 of |p| S1 + |q| S2, the size of the terms of b.
+    """
+    return _combine(_basis_tables(disk), p, q)
+
+
+def _powers_times(M: np.ndarray, x: np.ndarray, x0: float, V: np.ndarray, out: np.ndarray) -> None:
+    """out = M @ [y^0, y^1, ...] with y = x − x0: all three polynomials in one matrix product.
 
     The powers are formed in `V` (a preallocated rows × len(x) buffer, row 0 equal to 1), so a
-    polynomial of degree n costs n multiplications per point for all the columns of M together.
+    polynomial of degree n costs n multiplications per point for all the rows of M together.
     """
     rows = M.shape[1]
     Vb = V[:rows, : x.size]
-    Vb[1] = x
+    y = Vb[1]
+    np.subtract(x, x0, out=y)
     for k in range(2, rows):
-        np.multiply(Vb[k - 1], x, out=Vb[k])
+        np.multiply(Vb[k - 1], y, out=Vb[k])
     np.matmul(M, Vb, out=out)
 
 
-def _frobenius_block(tab: dict, t: np.ndarray, pf: float, qf: float, V: np.ndarray) -> np.ndarray:
-    """b, db/dθ and v0 on the Frobenius region (t small), the logarithm explicit."""
+def _frobenius_block(
+    tab: dict, th: np.ndarray, pf: float, qf: float, V: np.ndarray, out: np.ndarray
+) -> None:
+    """b, db/dθ and v0 on the Frobenius region (θ small), the logarithm explicit."""
+    t = np.tan(0.5 * th)
     S = np.empty((4, t.size))  # c(t), c'(t), D(t), D'(t)
-    _powers_times(tab["frob"], t, V, S)
+    _powers_times(tab["frob"], t, 0.0, V, S)
     v1, d1, vD, dD = S
     if qf == 0.0:
         b, bt = pf * v1, pf * d1
@@ -233,18 +473,59 @@ def _frobenius_block(tab: dict, t: np.ndarray, pf: float, qf: float, V: np.ndarr
     t2 = t * t
     db = bt * (1 + t2) * 0.5
     A, B, C = tab["spin"]
-    v0 = (A * b * (1 - t2) + 2 * t * (B * b + C * db)) / (1 + t2)
-    return np.stack([b, db, v0])
+    out[0] = b
+    out[1] = db
+    out[2] = A * b * np.cos(th) + np.sin(th) * (B * b + C * db)
 
 
-def _check(disk: Any, thetas: Any, q: float) -> np.ndarray:
+def _is_sorted(th: np.ndarray) -> bool:
+    return th.size < 2 or bool(np.all(th[1:] >= th[:-1]))
+
+
+def _evaluate(
+    tab: dict, th: np.ndarray, pf: float, qf: float, ordered: bool | None = None
+) -> np.ndarray:
+    """(3, n) array of b, db/dθ, v0 at the checked 1-d tilts `th` (`ordered`: known sorted)."""
+    n = th.size
+    # tables are usually sorted in θ: sort only when they are not (by region, a radix sort)
+    order = None
+    if not (_is_sorted(th) if ordered is None else ordered):
+        region = np.searchsorted(tab["lows"], th, side="left").astype(np.int16)
+        order = np.argsort(region, kind="stable")
+        th = th[order]
+    # region 0 is the Frobenius one; region r >= 1 holds lows[r-1] < θ <= lows[r]
+    edges = [0, *np.searchsorted(th, tab["lows"], side="right").tolist(), n]
+    out = np.empty((3, n))
+    rows = max(tab["frob"].shape[1], *(M.shape[1] for _, M in tab["regions"]))
+    V = np.empty((rows, min(_BLOCK, max(n, 1))))
+    V[0] = 1.0
+    for r in range(len(edges) - 1):
+        for s0 in range(edges[r], edges[r + 1], _BLOCK):
+            s1 = min(s0 + _BLOCK, edges[r + 1])
+            if r == 0:
+                _frobenius_block(tab, th[s0:s1], pf, qf, V, out[:, s0:s1])
+            else:
+                t0, M = tab["regions"][r - 1]
+                _powers_times(M, th[s0:s1], t0, V, out[:, s0:s1])
+    if order is not None:
+        res = np.empty_like(out)
+        res[:, order] = out
+        out = res
+    return out
+
+
+def _check(disk: Any, thetas: Any, q: float) -> tuple[np.ndarray, bool]:
+    """The tilts as a float64 array, and whether they are sorted, or ParameterError."""
     if not isinstance(disk, Disk):
         raise ParameterError("disk", repr(disk), "a heundisk.Disk")
     th = np.asarray(thetas, dtype=np.float64)
     flat = th.ravel()
+    ordered = _is_sorted(flat)
     if flat.size:
-        ok = np.isfinite(flat) & (flat > 0) & (flat <= math.pi / 2)
-        if not ok.all():
+        # a NaN makes a comparison false, so a sorted array with one is seen as unsorted
+        lo, hi = (flat[0], flat[-1]) if ordered else (flat.min(), flat.max())
+        if not (lo > 0 and hi <= _HALF_PI):
+            ok = np.isfinite(flat) & (flat > 0) & (flat <= _HALF_PI)
             # a planar disk's (pi/2, pi) is reached by reflection in the ball path only
             raise ParameterError(
                 "thetas",
@@ -252,14 +533,14 @@ def _check(disk: Any, thetas: Any, q: float) -> np.ndarray:
                 "0 < theta <= pi/2 (finite) in float64 (for a planar disk's pi/2 < theta < pi, "
                 "pass dps)",
             )
-        if q != 0 and flat.min() < THETA_MIN_LOG:
+        if q != 0 and lo < THETA_MIN_LOG:
             raise ParameterError(
                 "thetas",
-                float(flat.min()),
+                float(lo),
                 f"theta >= {THETA_MIN_LOG:g} in float64 for a solution with a b2 part "
                 "(b2 ~ 4/theta^2 overflows; pass dps for smaller tilts)",
             )
-    return th
+    return th, ordered
 
 
 def evaluate_float64_spin(
@@ -291,36 +572,10 @@ def evaluate_float64_spin(
     True
     """
     pq, qq = to_fraction(p, "p"), to_fraction(q, "q")
-    th = _check(disk, thetas, float(qq))
-    shape = th.shape
-    th = th.ravel()
+    th, ordered = _check(disk, thetas, float(qq))
     pf, qf = float(pq), float(qq)
-    tab = _tables(disk, pf, qf)
-    t = np.tan(0.5 * th)
-    # tables are usually sorted in θ, hence in t: sort only when they are not
-    order = None if t.size < 2 or bool(np.all(t[1:] >= t[:-1])) else np.argsort(t, kind="stable")
-    ts = t if order is None else t[order]
-    # region r (0: Frobenius, j + 1: centre j) holds cuts[r-1] < t <= cuts[r]
-    edges = [0, *np.searchsorted(ts, tab["cuts"], side="right").tolist(), ts.size]
-    out = np.empty((3, ts.size))
-    rows = max(tab["frob"].shape[1], *(M.shape[1] for _, M in tab["regions"]))
-    V = np.empty((rows, _BLOCK))
-    V[0] = 1.0
-    for r in range(len(edges) - 1):
-        for s0 in range(edges[r], edges[r + 1], _BLOCK):
-            s1 = min(s0 + _BLOCK, edges[r + 1])
-            tt = ts[s0:s1]
-            if r == 0:
-                out[:, s0:s1] = _frobenius_block(tab, tt, pf, qf, V)
-                continue
-            t0, M = tab["regions"][r - 1]
-            blk = out[:, s0:s1]
-            _powers_times(M, tt - t0, V, blk)
-            blk[2] /= 1.0 + tt * tt  # W = (1 + t^2) v0
-    if order is not None:
-        res = np.empty_like(out)
-        res[:, order] = out
-        out = res
+    out = _evaluate(_tables(disk, pf, qf), th.ravel(), pf, qf, ordered)
+    shape = th.shape
     return out[0].reshape(shape), out[1].reshape(shape), out[2].reshape(shape)
 
 
