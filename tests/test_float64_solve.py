@@ -3,8 +3,8 @@
 Errors are measured relative to the size of the terms: |p b1| + |q| (|C b1 ln t| + |t^-2 D|)
 for b = p b1 + q b2, b2 = C b1 ln t + t^-2 D (t = tan(θ/2)), likewise term by term for db/dθ,
 and for v0 the same sums carried through its terms A b cos θ, B b sin θ, C' b' sin θ. (b2 has a
-zero near θ = 0.80 where its two terms cancel: there the rounding of tan(θ/2) alone costs some
-1e-14 of |b2|, in this path and in any float64 evaluation of the Frobenius form.)
+zero near θ = 0.80 where its two terms cancel; the path evaluates polynomials in θ there, so no
+rounding of tan(θ/2) enters.)
 """
 
 from __future__ import annotations
@@ -74,10 +74,9 @@ def test_float64_path_matches_the_50_digit_path(disk, solution):
     assert isinstance(got, Float64Table) and got.v0.shape == THETA.shape
     ref, sizes = _reference(disk, THETA, solution)
     eb, ed, ev = _errors(got, ref, sizes)
-    # b2 alone of the thick cylinder: 1.1e-15 at θ = 1.04, the rounding of tan(θ/2) times a
-    # steep b2' (about 20) where b2 is small; every other case stays below 1e-15
-    assert eb <= (1.5e-15 if solution == "log" else 1e-15)
-    assert ed <= 1e-15 and ev <= 1e-15
+    # measured at most 7.7e-16 (b2' of the Euler toy); before the polynomials in θ, b2 of the
+    # thick cylinder needed 1.5e-15 here (the rounding of tan(θ/2) times a steep b2')
+    assert eb <= 1e-15 and ed <= 1e-15 and ev <= 1e-15
 
 
 def test_a_wrong_spin_coefficient_is_caught(monkeypatch):
@@ -91,6 +90,86 @@ def test_a_wrong_spin_coefficient_is_caught(monkeypatch):
     fast._basis_tables.cache_clear()
     ref, sizes = _reference(disk, THETA, STATE)
     assert _worst(got, ref, sizes) > 1e-15
+
+
+def _fresh_tables():
+    fast._tables.cache_clear()
+    fast._basis_tables.cache_clear()
+
+
+def test_a_wrong_table_coefficient_is_caught_by_the_reference(monkeypatch):
+    disk = Disk.euler_toy()
+    p, q = fast_pq(disk, STATE)
+    good = fast._tables(disk, p, q)
+    assert (
+        _worst(solve(disk, THETA, solution=STATE, dps=None), *_reference(disk, THETA, STATE))
+        <= 1e-15
+    )
+    regions = list(good["regions"])
+    j = int(np.searchsorted(good["lows"], 1.0)) - 1  # the region holding θ = 1.0
+    t0, M = regions[j]
+    M = M.copy()
+    M[0, 1] *= 1 + 1e-10  # the y coefficient of b, off in its tenth digit
+    regions[j] = (t0, M)
+    bad = {**good, "regions": regions}
+    monkeypatch.setattr(fast, "_tables", lambda *a: bad)
+    th = np.linspace(t0 - 0.004, t0 + 0.004, 9)
+    assert _worst(solve(disk, th, solution=STATE, dps=None), *_reference(disk, th, STATE)) > 1e-15
+
+
+def test_a_wrong_series_is_caught_when_the_tables_are_built(monkeypatch):
+    series = fast.theta_series
+
+    def wrong(*args):
+        a = series(*args)
+        return [*a[:3], a[3] * (1 + 1e-9), *a[4:]]
+
+    _fresh_tables()
+    monkeypatch.setattr(fast, "theta_series", wrong)
+    with pytest.raises(RuntimeError, match="disagrees with the ball path"):
+        solve(Disk.euler_toy(), [1.0], dps=None)
+    monkeypatch.undo()
+    _fresh_tables()
+    assert solve(Disk.euler_toy(), [1.0], dps=None).b[0] > 0
+
+
+def test_theta_series_against_the_ball_path():
+    """The Taylor recurrence of (21) in θ, summed at θ0 ± h, against the continuation in t."""
+    from flint import arb
+
+    from heundisk.balls import working_precision
+    from heundisk.frobenius import evaluate
+
+    disk = Disk.thin()
+    ref = evaluate(disk, [mpmath.mpf(1.0), mpmath.mpf(1.0625), mpmath.mpf(0.9375)], dps=30)
+    ball = lambda x: arb(mpmath.nstr(x, 32))  # noqa: E731
+    with working_precision(128):
+        b0, db0 = (ball(x) for x in ref[0])
+        s, c = fast._sin_cos_series(arb(1.0), 40)
+        a = fast.theta_series(s, c, arb(10) / 3, arb(0), b0, db0, 40)  # thin: γ = 10/3, δ = 0
+        for (rb, rd), y in zip(ref[1:], (0.0625, -0.0625), strict=True):
+            val = sum((a[k] * arb(y) ** k for k in range(40)), arb(0))
+            der = sum((k * a[k] * arb(y) ** (k - 1) for k in range(1, 40)), arb(0))
+            assert abs(val - ball(rb)) < 1e-27 and abs(der - ball(rd)) < 1e-27
+
+
+def test_unsorted_tilts_and_region_boundaries():
+    disk = Disk.euler_toy()
+    tab = fast._tables(disk, *fast_pq(disk, STATE))
+    edges = np.concatenate([tab["lows"], [np.pi / 2]])
+    th = np.concatenate([edges, np.nextafter(edges, 0), np.nextafter(edges, 2)[:-1]])
+    th = np.sort(np.concatenate([th, np.linspace(1e-6, np.pi / 2, 3001)]))
+    rng = np.random.default_rng(13)
+    perm = rng.permutation(th.size)
+    a = solve(disk, th, solution=STATE, dps=None)
+    b = solve(disk, th[perm], solution=STATE, dps=None)
+    for col in ("b", "db_dtheta", "v0"):
+        assert np.array_equal(getattr(a, col)[perm], getattr(b, col))
+    pick = np.linspace(0, th.size - 1, 60).astype(int)
+    sub = th[pick]
+    assert (
+        _worst(solve(disk, sub, solution=STATE, dps=None), *_reference(disk, sub, STATE)) <= 1e-15
+    )
 
 
 def test_spin_matches_the_generated_numpy_relation():

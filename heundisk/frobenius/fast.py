@@ -16,7 +16,7 @@ y = θ − θ0 of radius θ0. The float64 path therefore evaluates, on each of s
   (:func:`spin_coefficients`), formed as a product of series in balls: no sine, cosine, tangent
   or division per point.
 
-Each series (of b1 and of b2 separately) is computed to about 90 bits and economized on its
+Each series (of b1 and of b2 separately) is computed to about 72 bits and economized on its
 region (Chebyshev, degree lowered while the dropped Chebyshev coefficients stay below
 :math:`2^{-56}` of the size of the terms :math:`\sum_k |a_k| h^k`, h the region's half-width):
 about 12 coefficients remain. A solution p b1 + q b2 combines the two tables in float64, so its
@@ -79,7 +79,7 @@ THETA_FROBENIUS = 1 / 128
 THETA_MIN_LOG = 1e-100
 _PREC = 128
 _BITS = 56  # truncation of every series, relative to the size of its terms
-_SERIES_BITS = 90  # where the Taylor series are cut before economization
+_SERIES_BITS = 72  # where the Taylor series are cut before economization
 _CHECK_BITS = 49  # the build's check against the ball path
 _CHECK_DPS = 30
 _FROB_TERMS = 40  # exact Frobenius coefficients computed (t <= 0.004: t^40 < 1e-95)
