@@ -1,14 +1,17 @@
 r"""The float64 path of :func:`heundisk.solve.solve` (``dps=None``): numpy arrays of b, db/dθ, v0.
 
 For b1, b2 and the particular solution of a physical state alike, vectorised over a numpy array of
-tilts (:func:`~heundisk.frobenius.fast.evaluate_float64_spin`: the Frobenius/Heun continuation
-rounded once to float64 polynomials). A state is turned into b = p b1 + q b2 once, at 40 digits,
-by the ball path (:func:`heundisk.frobenius.evaluate` at θ0 and the generated relation
+tilts (:func:`~heundisk.frobenius.fast.evaluate_float64_spin`: on each of some 200 regions in θ,
+b, db/dθ and v0 are three polynomials in θ − θ0 whose float64 coefficients come from the Taylor
+recurrence of (21) in balls, started from the ball path and checked against it when built; near
+θ = 0 the Frobenius form). A state is turned into b = p b1 + q b2 once, at 40 digits, by the
+ball path (:func:`heundisk.frobenius.evaluate` at θ0 and the generated relation
 ``db_from_v0``), then p and q are used exactly.
 
 Errors (measured against the 50-digit path in the tests, not proven): at most about 1e-15 of the
-size of the terms, :math:`|p\,b_1| + |q\,b_2|` for b (likewise for db/dθ and v0); close to a zero
-of b the error relative to b itself is larger, as it must be in float64.
+size of the terms, :math:`|p\,b_1| + |q\,b_2|` for b (likewise for db/dθ and v0; measured
+below 8e-16 on the tests' grids); close to a zero of b the error relative to b itself is larger,
+as it must be in float64.
 
 A float tilt is its exact binary value; strings (``"pi/4"``), fractions and mpf numbers are read
 exactly and rounded once to the nearest double.

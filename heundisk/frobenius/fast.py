@@ -2,11 +2,12 @@ r"""Vectorized float64 tables of b = p b1 + q b2, db/dθ and the spin v0 (numpy 
 
 Eq. (21), :math:`b'' + 3\cot\theta\, b' - (\gamma + \delta\cot\theta)\, b = 0`, has no singular
 point in θ but θ = kπ: around a centre θ0 in (0, π/2] its solutions are power series in
-y = θ − θ0 of radius θ0. The float64 path therefore evaluates, on each of some 50 regions
-:math:`|\theta - \theta_0| \le \kappa\,\theta_0` (κ = :data:`KAPPA`) between
-θ = :data:`THETA_FROBENIUS` and π/2, three polynomials in y with float64 coefficients:
+y = θ − θ0 of radius θ0. The float64 path therefore evaluates, on each of some 210 regions
+:math:`|\theta - \theta_0| \le \min(\kappa\,\theta_0, w)` (κ = :data:`KAPPA`,
+w = :data:`HALF_WIDTH`; :func:`region_design`) between θ = :data:`THETA_FROBENIUS` and π/2,
+three polynomials in y with float64 coefficients:
 
-* b itself, from the Taylor recurrence of (21) multiplied by sin θ,
+* b itself, from the Taylor recurrence of (21) multiplied by sin θ (:func:`theta_series`),
   :math:`\sin\theta\, b'' + 3\cos\theta\, b' - (\gamma\sin\theta + \delta\cos\theta)\, b = 0`,
   run in balls (128 bits) from b and db/dθ at θ0 given by the ball path
   (:func:`~heundisk.frobenius.solutions.evaluate_enclosures`, proven enclosures);
@@ -16,25 +17,29 @@ y = θ − θ0 of radius θ0. The float64 path therefore evaluates, on each of s
   (:func:`spin_coefficients`), formed as a product of series in balls: no sine, cosine, tangent
   or division per point.
 
-Each series (of b1 and of b2 separately) is computed to about 72 bits and economized on its
-region (Chebyshev, degree lowered while the dropped Chebyshev coefficients stay below
+Each series (of b1 and of b2 separately) is computed until its terms fall below
+:math:`2^{-72}` and economized on its region (Chebyshev: the degree is lowered while the
+dropped Chebyshev coefficients, plus an estimate of the Taylor tail, stay below
 :math:`2^{-56}` of the size of the terms :math:`\sum_k |a_k| h^k`, h the region's half-width):
-about 12 coefficients remain. A solution p b1 + q b2 combines the two tables in float64, so its
-truncation is within :math:`2^{-56}` of :math:`|p| S_1 + |q| S_2`, and a new state costs no ball
-arithmetic. A point costs its region's search (one ``searchsorted`` on sorted input, a radix
-sort otherwise), the powers :math:`y^k` of a cache-sized block and one matrix product of those
-powers with the 3 × (n + 1) coefficients. y = θ − θ0 is exact in float64 (θ and θ0 within a
-factor 2), so the only roundings are those of the coefficients and of the sums (a few ulp of the
-size of the terms; measured against the 50-digit path in the tests and the benchmark, not proven).
+7 to 13 coefficients remain, 8.2 per point on average over a uniform grid. A solution
+p b1 + q b2 combines the two tables in float64, so its truncation is within :math:`2^{-56}` of
+:math:`|p| S_1 + |q| S_2`, and a new state costs no ball arithmetic. Sorted tilts are cut into
+regions by one ``searchsorted`` (others are sorted first, then put back); a point then costs
+the powers :math:`y^k` of a cache-sized block and its share of one matrix product of those
+powers with the 3 × (n + 1) coefficients. y = θ − θ0 is exact in float64 (Sterbenz: θ/θ0 lies
+in [1/2, 2]), so the only roundings are those of the coefficients and of the sums (a few ulp of
+the size of the terms; measured against the 50-digit path in the tests and the benchmark, not
+proven).
 
-Below θ = :data:`THETA_FROBENIUS` (3 % of a uniform grid) the Frobenius form in t = tan(θ/2)
+Below θ = :data:`THETA_FROBENIUS` (0.5 % of a uniform grid) the Frobenius form in t = tan(θ/2)
 is evaluated with its logarithm explicitly, from the exact coefficients of
 :mod:`~heundisk.frobenius.recurrence`.
 
 When a disk's tables are built they are **checked**: at both ends and the centre of every region,
-and at two points of the Frobenius region, the float64 tables are compared with the ball path
-(an independent method: the continuation in t of :mod:`~heundisk.frobenius.continuation`) and a
-disagreement above :math:`2^{-49}` of the size of the terms raises ``RuntimeError``.
+and at two points of the Frobenius region, the float64 tables of b1 and b2 are compared with the
+ball path (an independent method: the continuation in t of
+:mod:`~heundisk.frobenius.continuation`), and a disagreement above :math:`2^{-49}` of the size
+of the terms raises ``RuntimeError``: a wrong table is never used.
 
 Float64 cannot hold b2 ≈ 4/θ² and its derivative ≈ −8/θ³ below θ ≈ 1e-102: a solution with a
 b2 part (q ≠ 0) is refused below θ = 1e-100 (:class:`~heundisk.errors.ParameterError`), never
@@ -91,9 +96,10 @@ _HALF_PI = math.pi / 2  # the double just below π/2: the largest tilt accepted
 def region_design() -> tuple[tuple[float, float, float], ...]:
     """(lo, hi, θ0) of every ordinary region, from THETA_FROBENIUS up to the double below π/2.
 
-    Geometric from the top: θ0 = hi/(1 + κ) rounded to a multiple of 2^-30 (exact in binary),
-    lo = 2θ0 − hi, so that each region has |θ − θ0| <= κ θ0. A point belongs to the region
-    with lo < θ <= hi.
+    From the top down, θ0 = hi/(1 + κ) and lo = 2θ0 − hi, so that each region has
+    |θ − θ0| <= κ θ0, but at most HALF_WIDTH (θ0 = hi − HALF_WIDTH higher up); the last one
+    ends at THETA_FROBENIUS. A point belongs to the region with lo < θ <= hi; θ − θ0 is exact
+    in float64 there (Sterbenz: θ/θ0 lies in [1/2, 2]).
 
     Examples
     --------
@@ -111,7 +117,6 @@ def region_design() -> tuple[tuple[float, float, float], ...]:
         else:
             c = max(hi / (1 + KAPPA), hi - HALF_WIDTH)
             lo = max(2 * c - hi, THETA_FROBENIUS)
-        c = math.ldexp(round(math.ldexp(c, 30)), -30)
         out.append((lo, hi, c))
         hi = lo
     return tuple(reversed(out))
@@ -487,11 +492,11 @@ def _evaluate(
 ) -> np.ndarray:
     """(3, n) array of b, db/dθ, v0 at the checked 1-d tilts `th` (`ordered`: known sorted)."""
     n = th.size
-    # tables are usually sorted in θ: sort only when they are not (by region, a radix sort)
+    # tables are usually sorted in θ: sort only when they are not (numpy's vectorized sort
+    # and one gather beat a search of each tilt's region, whose branches mispredict)
     order = None
     if not (_is_sorted(th) if ordered is None else ordered):
-        region = np.searchsorted(tab["lows"], th, side="left").astype(np.int16)
-        order = np.argsort(region, kind="stable")
+        order = np.argsort(th)
         th = th[order]
     # region 0 is the Frobenius one; region r >= 1 holds lows[r-1] < θ <= lows[r]
     edges = [0, *np.searchsorted(th, tab["lows"], side="right").tolist(), n]
@@ -509,7 +514,8 @@ def _evaluate(
                 _powers_times(M, th[s0:s1], t0, V, out[:, s0:s1])
     if order is not None:
         res = np.empty_like(out)
-        res[:, order] = out
+        for i in range(3):  # row by row: a 2-d fancy assignment is slower
+            res[i][order] = out[i]
         out = res
     return out
 
