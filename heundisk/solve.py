@@ -39,13 +39,24 @@ from __future__ import annotations
 
 import ast
 import math
+from collections.abc import MutableMapping
 from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import lru_cache
 
+import flint
 import mpmath
+from mpmath.libmp import dps_to_prec, from_man_exp
 
-from ._numbers import _check_size, as_tilts, check_dps, documented_dps, parse_theta, to_fraction
+from ._numbers import (
+    ExactTilt,
+    _check_size,
+    as_tilts,
+    check_dps,
+    documented_dps,
+    parse_theta,
+    to_fraction,
+)
 from .balls import arb_from_mpf, arb_to_mpf, flint_context, working_precision
 from .errors import ParameterError, PrecisionLossError
 from .methods import REGISTRY, Method, Start
@@ -101,7 +112,8 @@ class Table:
 
     The lists hold the midpoints of the balls at the working precision (``dps`` plus guard
     digits); :meth:`rows` rounds them once to ``dps`` digits. ``errors`` holds, per column, an
-    upper bound of the absolute error of each midpoint, worth what ``guarantee`` says.
+    upper bound of the absolute error of each midpoint, worth what ``guarantee`` says; a table made
+    by :func:`solve` forms it from its balls on first access (a mapping like a dict).
     """
 
     disk: Disk
@@ -114,7 +126,7 @@ class Table:
     v0: list[mpmath.mpf]
     backends: dict[str, str] = field(default_factory=dict)
     guarantee: str = "estimated"
-    errors: dict[str, list[mpmath.mpf]] = field(default_factory=dict)
+    errors: MutableMapping[str, list[mpmath.mpf]] = field(default_factory=dict)
 
     def to_numpy(self, dtype: object = float):
         """The columns theta, b, db_dtheta, v0 as an (n, 4) numpy array.
@@ -138,11 +150,12 @@ class Table:
 
     def rows(self) -> list[tuple[str, str, str, str]]:
         """The table as strings rounded to ``dps`` significant digits."""
+        from ._numbers import decimal_string as s  # = mpmath.nstr
         from ._numbers import format_tilt
 
         n, planar = self.dps, self.disk.e == 0
         return [
-            (format_tilt(t, n, planar), mpmath.nstr(b, n), mpmath.nstr(d, n), mpmath.nstr(v, n))
+            (format_tilt(t, n, planar), s(b, n), s(d, n), s(v, n))
             for t, b, d, v in zip(self.theta, self.b, self.db_dtheta, self.v0, strict=True)
         ]
 
@@ -196,8 +209,6 @@ def _exact_string(text: str) -> tuple | None:
 
 def _exact_form(value: object) -> tuple | None:
     """The tilt as an exact element of Q[π] (a tuple of (power, coefficient)), or None."""
-    from ._numbers import ExactTilt
-
     if isinstance(value, ExactTilt):  # a + b·π known already: no parsing per grid point
         pairs = ((0, value.rational), (1, value.pi_coefficient))
         return tuple((k, c) for k, c in pairs if c)
@@ -245,16 +256,46 @@ def _poly(node: ast.AST, text: str) -> dict[int, Fraction] | None:
     return None
 
 
-@dataclass
 class _Tilt:
-    """A tilt read at the working precision, and where the methods evaluate for it."""
+    """A tilt read at the working precision, and where the methods evaluate for it.
 
-    value: mpmath.mpf  # θ̃, the tilt as the table shows it
-    theta: object  # θ as an arb ball that holds the true tilt
-    point: mpmath.mpf  # the exact binary point the methods see: θ̃ or π − θ̃, in (0, π/2]
-    radius: object  # |true point − point| as an arb upper bound (0: exact)
-    reflected: bool  # planar disk, θ > π/2: the values come from the basis at π − θ
-    form: tuple | None  # the exact tilt, to recognise θ0 itself
+    ``value`` is θ̃, the tilt as the table shows it; ``theta`` an arb ball that holds the true
+    tilt; ``point`` the exact binary point the methods see (θ̃ or π − θ̃, in (0, π/2]);
+    ``radius`` an arb upper bound of |true point − point| (0: exact), formed from ``ball`` on
+    first use when not given; ``reflected`` is true for a planar disk at θ > π/2 (the values come
+    from the basis at π − θ); ``source`` is the tilt as given, for its exact form ``form`` (to
+    recognise θ0 itself); ``ball`` holds the true point, for the methods that enclose tilts.
+    """
+
+    __slots__ = ("_form", "_radius", "ball", "point", "reflected", "source", "theta", "value")
+
+    def __init__(self, value, theta, point, radius, reflected, source, ball=None):
+        self.value, self.theta, self.point = value, theta, point
+        self._radius, self.reflected, self.source, self.ball = radius, reflected, source, ball
+        self._form: object = _UNSET
+
+    @property
+    def radius(self):
+        if self._radius is None:  # a short path kept the ball only: the bound from it
+            self._radius = flint.arb(abs(self.ball - arb_from_mpf(self.point)).upper())
+        return self._radius
+
+    @property
+    def form(self) -> tuple | None:
+        """The exact tilt (see :func:`_exact_form`), formed only when a state asks for it."""
+        if self._form is _UNSET:
+            self._form = _exact_form(self.source)
+        return self._form  # type: ignore[return-value]
+
+    def point_ball(self):
+        """An arb ball that contains the true point (π − θ for a reflected tilt)."""
+        if self.ball is None:
+            pt = arb_from_mpf(self.point)
+            self.ball = pt if self.radius == 0 else pt + flint.arb(0, self.radius)
+        return self.ball
+
+
+_UNSET = object()
 
 
 @lru_cache(maxsize=64)
@@ -280,11 +321,76 @@ def _is_exact(form: dict | None, x: mpmath.mpf) -> bool:
     return to_fraction(x, "theta") == form.get(0, 0)
 
 
-def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _Tilt:
-    import flint
+def _read_exact_tilts(values: list, work: int) -> list[_Tilt | None]:
+    """The short path of :func:`_read_tilt` for grid points a + b·π below π/2 (None: not one).
 
+    θ̃ is a + b·π rounded to nearest at `work` digits from the same ball as
+    :meth:`~heundisk._numbers.ExactTilt.mpf_at` (so the same binary number); that ball, which
+    holds the true tilt, is kept for the methods that evaluate over balls. One precision
+    context for the whole list.
+    """
+    prec = dps_to_prec(work)
+    make = mpmath.mp.make_mpf
+    out: list[_Tilt | None] = []
+    with working_precision(prec + 70):
+        for value in values:
+            if type(value) is not ExactTilt:
+                out.append(None)
+                continue
+            ball = value.ball()
+            if ball.rel_accuracy_bits() < prec + 10:
+                out.append(None)  # a and b·π cancel: the general path reads it
+                continue
+            man, exp = ball.mid().man_exp()
+            theta = make(from_man_exp(int(man), int(exp), prec, "n"))
+            # comfortably below π/2 (the general path clamps a rounding above it) and above 0
+            if 0.0 < float(theta) < 1.5707963267:
+                out.append(_Tilt(theta, ball, theta, None, False, value, ball))
+            else:
+                out.append(None)
+    return out
+
+
+def _read_tilts(values: list, work: int, planar: bool) -> list[_Tilt]:
+    """:func:`_read_tilt` of every value, grid points through their short path together."""
+    fast = _read_exact_tilts(values, work) if any(type(v) is ExactTilt for v in values) else None
+    return [
+        t if fast is not None and (t := fast[i]) is not None else _read_tilt(v, work, planar)
+        for i, v in enumerate(values)
+    ]
+
+
+def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
+    """The short path of :func:`_read_tilt` for an mpf below π/2: the tilt is that binary number.
+
+    θ̃ is the mpf rounded to nearest at `work` digits (what :func:`parse_theta` gives); the
+    ball of the true tilt is the mpf itself, exactly.
+    """
+    sign, man, exp, _bc = value._mpf_
+    # a tiny or huge mpf, or one next to π/2, takes the general path (float() would not tell)
+    if sign or not man or not 1e-300 < float(value) < 1.5707963267:
+        return None
+    theta = mpmath.mp.make_mpf(from_man_exp(man, exp, dps_to_prec(work), "n"))
+    ball = arb_from_mpf(value)
+    if theta == value:
+        return _Tilt(theta, ball, theta, flint.arb(0), False, value, ball)
+    radius = flint.arb(abs(ball - arb_from_mpf(theta)).upper())
+    return _Tilt(theta, ball, theta, radius, False, value, ball)
+
+
+def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _Tilt:
     from ._numbers import _PI, _exact_value, _read_tilt_text
 
+    # the short paths: binary numbers and grid points a + b·π, away from the domain's ends
+    kind = type(value)
+    if kind is mpmath.mpf or kind is ExactTilt:
+        fast = (
+            _read_binary_tilt(value, work)
+            if kind is mpmath.mpf
+            else _read_exact_tilts([value], work)[0]
+        )
+        if fast is not None:
+            return fast
     theta = parse_theta(value, work, name, planar=planar)
     form = _exact_form(value)
     theta_form = None if form is None else dict(form)
@@ -294,9 +400,9 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
         with flint_context(work + 10):
             th = arb_from_mpf(theta)
             if _is_exact(theta_form, theta):
-                return _Tilt(theta, th, theta, flint.arb(0), False, form)
+                return _Tilt(theta, th, theta, flint.arb(0), False, value)
             radius = flint.arb((abs(th) * unit_ball).upper())
-            return _Tilt(theta, th + flint.arb(0, radius), theta, radius, False, form)
+            return _Tilt(theta, th + flint.arb(0, radius), theta, radius, False, value)
     with mpmath.workdps(work):
         unit = mpmath.ldexp(1, 2 - mpmath.mp.prec)  # two units in the last place, relative
         half = _half_pi_down(work)
@@ -329,7 +435,7 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
             pt = arb_from_mpf(point)
             radius = flint.arb((abs(pt) * arb_from_mpf(unit) + arb_from_mpf(slack)).upper())
         ball = th + flint.arb(0, th_rad)
-    return _Tilt(theta, ball, point, radius, reflected, form)
+    return _Tilt(theta, ball, point, radius, reflected, value)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -337,16 +443,12 @@ def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _
 
 
 def _q(x: Fraction):
-    import flint
-
     return _q_at(x, flint.ctx.prec)
 
 
 @lru_cache(maxsize=256)
 def _q_at(x: Fraction, prec: int):
     # the ball of a coefficient at `prec` bits, formed once per precision, not once per tilt
-    import flint
-
     with working_precision(prec):
         return flint.arb(flint.fmpq(x.numerator, x.denominator))
 
@@ -373,6 +475,16 @@ def _v0_from_db(c: tuple, th, b, db):
     return (_q(k1) * co + _q(k2) * s) * b + _q(k3) * s * db
 
 
+def _v0_all(c: tuple, tilts: list, values: list) -> list:
+    """v0 of (17) at every tilt from (b, db/dθ): :func:`_v0_from_db` with its balls formed once."""
+    k1, k2, k3 = (_q(x) for x in c[:3])
+    out = []
+    for t, (b, db) in zip(tilts, values, strict=True):
+        s, co = t.theta.sin_cos()
+        out.append((k1 * co + k2 * s) * b + k3 * s * db)
+    return out
+
+
 def _db_from_v0(c: tuple, th, b, v0):
     _, _, _, m1, m2, m3 = c
     s, co = th.sin_cos()
@@ -390,24 +502,50 @@ def _heun_matrix(disk: Disk):
     return matrix
 
 
-def _state_matrix(disk: Disk):
-    """The matrix of (17)–(18) solved for (b', v0'), from the generated right-hand side."""
-    from .equations._numeric import theta_rhs_arb
+def _state_coefficients_exact(disk: Disk) -> tuple[Fraction, ...]:
+    r"""Exact coefficients of the matrix of (17)–(18) for (b', v0') (see :func:`_state_matrix`).
 
-    a, bt, e = (_q(Fraction(x)) for x in (disk.alpha, disk.beta, disk.e))
+    With :math:`D = \beta e^2 + 4\alpha(\beta+1)` and :math:`N = 4\beta(\beta+1)`:
+    :math:`D A_{11} \sin\theta = -2(D - N/2)\cos\theta - 2\beta e \sin\theta`,
+    :math:`D A_{12} \sin\theta = N`,
+    :math:`D A_{21} \sin\theta = 8\alpha(\beta+1) - N + 2\beta e^2
+    + (N - \beta e^2 - 4\alpha\beta)\sin^2\theta + 4\beta e \sin\theta\cos\theta` and
+    :math:`D A_{22} \sin\theta = 2\beta e \sin\theta - N\cos\theta`: the generated right-hand
+    side (:func:`heundisk.equations._numeric.theta_rhs_arb`) gathered by hand; a test checks the
+    two agree.
+    """
+    a, bt, e = Fraction(disk.alpha), Fraction(disk.beta), Fraction(disk.e)
+    D = bt * e**2 + 4 * a * (bt + 1)
+    N = 4 * bt * (bt + 1)
+    return (
+        -2 * (D - N / 2) / D,  # A11: cos θ / sin θ
+        -2 * bt * e / D,  # A11: 1
+        N / D,  # A12: 1 / sin θ
+        (8 * a * (bt + 1) - N + 2 * bt * e**2) / D,  # A21: 1 / sin θ
+        (N - bt * e**2 - 4 * a * bt) / D,  # A21: sin θ
+        4 * bt * e / D,  # A21: cos θ
+        2 * bt * e / D,  # A22: 1
+        -N / D,  # A22: cos θ / sin θ
+    )
+
+
+def _state_matrix(disk: Disk):
+    """The matrix of (17)–(18) solved for (b', v0'), with exact coefficients (few ball products)."""
+    c = [_q(x) for x in _state_coefficients_exact(disk)]
 
     def matrix(th):
-        c0 = theta_rhs_arb(th, 1, 0, a, bt, e)
-        c1 = theta_rhs_arb(th, 0, 1, a, bt, e)
-        return ((c0[0], c1[0]), (c0[1], c1[1]))
+        s, co = th.sin_cos()
+        cot, csc = co / s, 1 / s
+        return (
+            (c[0] * cot + c[1], c[2] * csc),
+            (c[3] * csc + c[4] * s + c[5] * co, c[6] + c[7] * cot),
+        )
 
     return matrix
 
 
 def _shift_matrix(matrix, point: mpmath.mpf, radius):
     """The system's matrix over Θ = point ± radius (None for an exact point), for :func:`_shift`."""
-    import flint
-
     if radius == 0:
         return None
     # the generated coefficients cancel internally like 1/sin²θ near θ = 0: digits to spare
@@ -425,8 +563,6 @@ def _shift(y: tuple, A, radius) -> tuple:
     ball y(point) + [−r, r]·A(Θ)Y. Each component keeps its own scale (a sup-norm Grönwall
     bound would not: b1' ~ θ next to b1 ~ 1 at tiny θ).
     """
-    import flint
-
     if A is None:
         return y
     r = radius
@@ -459,14 +595,16 @@ def _evaluate(
     m: Method, disk: Disk, tilts: list[_Tilt], solution, state: _Tilt | None, work: int
 ) -> list[_Values]:
     """Balls of b, db/dθ, v0 at `tilts`, by method `m` at `work` digits."""
-    import flint
-
     coef = _coefficients(disk)
     exact_at = []  # the user's own state at θ0: returned exactly
     if state is not None:
         b0, v00 = (arb_from_mpf(x) for x in (solution.b0, solution.v0))
         db0 = _db_from_v0(coef, state.theta, b0, v00)
-        exact_at = [state.form is not None and t.form == state.form for t in tilts]
+        # the same exact tilt rounds to the same θ̃: compare the exact forms only then
+        exact_at = [
+            t.value == state.value and state.form is not None and t.form == state.form
+            for t in tilts
+        ]
     todo = [i for i in range(len(tilts)) if not (exact_at and exact_at[i])]
     out: list[_Values | None] = [None] * len(tilts)
     for i in range(len(tilts)):
@@ -482,23 +620,51 @@ def _evaluate(
         values = _state_values(m, disk, pts, solution, state, work)
     else:
         values = _basis_values(m, disk, pts, solution, state, work, coef)
-    for i, (b, v) in zip(todo, values, strict=True):
-        th = tilts[i].theta
-        db = _db_from_v0(coef, th, b, v) if m.integrates_state else v
-        v0 = v if m.integrates_state else _v0_from_db(coef, th, b, db)
+    spins = None if m.integrates_state else _v0_all(coef, pts, values)
+    for j, (i, (b, v)) in enumerate(zip(todo, values, strict=True)):
+        if spins is None:
+            db, v0 = _db_from_v0(coef, tilts[i].theta, b, v), v
+        else:
+            db, v0 = v, spins[j]
         if b == 0 and db == 0:
             v0 = flint.arb(0)  # the trivial solution
         out[i] = _Values(b, db, v0)
     return out  # type: ignore[return-value]
 
 
+def _state_coefficients(coef, solution, state: _Tilt, phi: tuple) -> tuple:
+    """(p, q) with b = p b1 + q b2 through the state, from the basis `phi` at θ0 (Wronskian)."""
+    b0 = arb_from_mpf(solution.b0)
+    db0 = _db_from_v0(coef, state.theta, b0, arb_from_mpf(solution.v0))
+    y1, dy1, y2, dy2 = phi
+    det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
+    return (b0 * dy2 - y2 * db0) / det, (y1 * db0 - b0 * dy1) / det
+
+
+def _combined_values(m, disk, pts, solution, state, coef, work) -> list[tuple] | None:
+    """(b, b') at tilt balls by the method's own sum of p b1 + q b2, or None if it has none."""
+    if state is None:
+        p, q = (1, 0) if solution == "regular" else (0, 1)
+    else:
+        v = m.basis(disk, [state.point_ball()], work)[0]
+        p, q = _state_coefficients(coef, solution, state, (v.b1, v.db1, v.b2, v.db2))
+    return m.combination(disk, [t.point_ball() for t in pts], p, q, work)
+
+
 def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     """(b, b') of the solution at each tilt, from the method's basis."""
     halfway = any(t.reflected for t in pts) or (state is not None and state.reflected)
+    balls = m.encloses_tilts
+    if balls and not halfway:
+        # the method takes the tilts as balls and sums the solution itself: no Picard step,
+        # one series per tilt
+        combined = _combined_values(m, disk, pts, solution, state, coef, work)
+        if combined is not None:
+            return combined
     need = [*pts, *([state] if state is not None else [])]
-    points = [t.point for t in need]
+    points: list = [t.point_ball() if balls else t.point for t in need]
     if halfway:
-        points.append(_half_pi_down(work))
+        points.append(flint.arb.pi() / 2 if balls else _half_pi_down(work))
     # b1 alone for the regular solution, b2 alone for the log one (a state or the reflection
     # through pi/2 needs both): b2 costs the hypergeometric method several times b1
     pairs = (True, True)
@@ -509,12 +675,15 @@ def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     else:
         basis = m.basis(disk, points, work)
     matrix = _heun_matrix(disk)
-    import flint
-
     zero = flint.arb(0)
 
     def at(k: int, tilt: _Tilt | None) -> tuple:
         v = basis[k]
+        if balls:  # the method's balls hold the whole tilt ball already
+            z = (zero, zero)
+            one = (v.b1, v.db1) if pairs[0] else z
+            two = (v.b2, v.db2) if pairs[1] else z
+            return one[0], one[1], two[0], two[1]
         r = tilt.radius if tilt is not None else _half_radius(points[k], work)
         A = _shift_matrix(matrix, points[k], r)  # one matrix for both basis functions
         # a pair not asked for stands as exact zeros: its coefficient (p or q) is exactly 0
@@ -540,19 +709,12 @@ def _basis_values(m, disk, pts, solution, state, work, coef) -> list[tuple]:
     if state is None:
         p, q = (1, 0) if solution == "regular" else (0, 1)
         return [(p * b1 + q * b2, p * db1 + q * db2) for b1, db1, b2, db2 in phi]
-    b0 = arb_from_mpf(solution.b0)
-    db0 = _db_from_v0(coef, state.theta, b0, arb_from_mpf(solution.v0))
-    y1, dy1, y2, dy2 = phi[-1]
-    det = y1 * dy2 - y2 * dy1  # the Wronskian: never zero for an independent pair
-    p = (b0 * dy2 - y2 * db0) / det
-    q = (y1 * db0 - b0 * dy1) / det
+    p, q = _state_coefficients(coef, solution, state, phi[-1])
     return [(p * b1 + q * b2, p * db1 + q * db2) for b1, db1, b2, db2 in phi[:-1]]
 
 
 def _half_radius(point: mpmath.mpf, work: int):
     """|π/2 − point| for the point π/2 rounded down at `work` digits."""
-    import flint
-
     with mpmath.workdps(work):
         ulp = arb_from_mpf(mpmath.ldexp(1, 1 - mpmath.mp.prec))
         return flint.arb((abs(arb_from_mpf(point)) * ulp).upper())
@@ -713,7 +875,7 @@ def solve(
         work = max(guard[i] for i in todo) + dps
         try:
             with mpmath.workdps(work), flint_context(work + 10):
-                tilts = [_read_tilt(thetas[i], work, planar) for i in todo]
+                tilts = _read_tilts([thetas[i] for i in todo], work, planar)
                 state = (
                     _read_tilt(solution.theta0, work, planar, "theta0")
                     if isinstance(solution, InitialState)
@@ -793,41 +955,86 @@ def _check_domain(m: Method, thetas: list, solution, planar: bool) -> None:
 
 def _rounded(x, prec: int) -> mpmath.mpf:
     """The midpoint of the ball `x` rounded to nearest at `prec` bits (= ``+arb_to_mpf(x)``)."""
-    from mpmath.libmp import from_man_exp
-
     man, exp = x.mid().man_exp()
     return mpmath.mp.make_mpf(from_man_exp(int(man), int(exp), prec, "n"))
 
 
-def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
-    import flint
+def _mid_and_error(z, prec: int) -> tuple[mpmath.mpf, mpmath.mpf]:
+    """The midpoint of `z` rounded to nearest at `prec` bits, and a bound of its distance to z.
 
+    The bound is the radius plus the rounding of the midpoint, summed exactly in integers and
+    rounded up once to `prec` bits.
+    """
+    man, exp = z.mid().man_exp()
+    man, exp = int(man), int(exp)
+    mid = from_man_exp(man, exp, prec, "n")
+    sign, mm, ee, _bc = mid
+    rm, re = z.rad().man_exp()
+    rm, re = int(rm), int(re)
+    if mm:
+        low = min(exp, int(ee), re)
+        diff = abs((man << (exp - low)) - ((-int(mm) if sign else int(mm)) << (int(ee) - low)))
+    else:
+        low, diff = min(exp, re), abs(man) << (exp - min(exp, re))
+    total = diff + (rm << (re - low)) if rm else diff
+    make = mpmath.mp.make_mpf
+    return make(mid), make(from_man_exp(total, low, prec, "u"))
+
+
+class _ErrorBounds(MutableMapping):
+    """:attr:`Table.errors`, formed from the balls on first access.
+
+    A table that is only printed (the command line without ``--errors``) never pays for its
+    error bounds; one that is asked gets the same numbers as if they had been formed at once.
+    """
+
+    def __init__(self, balls: list, precs: list[int]):
+        self._pending: tuple | None = (balls, precs)
+        self._data: dict[str, list] = {}
+
+    def _formed(self) -> dict[str, list]:
+        if self._pending is not None:
+            balls, precs = self._pending
+            self._pending = None
+            rows = [
+                [_mid_and_error(z, p)[1] for z in row] for row, p in zip(balls, precs, strict=True)
+            ]
+            self._data = {col: [r[j] for r in rows] for j, col in enumerate(COLUMNS)}
+        return self._data
+
+    def __getitem__(self, key: str) -> list:
+        return self._formed()[key]
+
+    def __setitem__(self, key: str, value: list) -> None:
+        self._formed()[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self._formed()[key]
+
+    def __iter__(self):
+        return iter(self._formed())
+
+    def __len__(self) -> int:
+        return len(self._formed())
+
+    def __repr__(self) -> str:
+        return repr(self._formed())
+
+
+def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
+    make = mpmath.mp.make_mpf
     cols: dict[str, list] = {c: [] for c in ("theta", *COLUMNS)}
-    errors: dict[str, list] = {c: [] for c in COLUMNS}
-    # rows grouped by working precision (usually one): one pair of contexts per group
-    groups: dict[int, list[int]] = {}
-    for k, (_theta, _balls, work) in enumerate(done):
-        groups.setdefault(work, []).append(k)
-    mids: list = [None] * len(done)
-    errs: list = [None] * len(done)
-    for work, ks in groups.items():
-        with mpmath.workdps(work), flint_context(work + 10):
-            prec = mpmath.mp.prec
-            for k in ks:
-                row_mids, row_errs = [], []
-                for z in done[k][1]:
-                    # kept at the working precision: rows() rounds once for printing, and
-                    # comparisons between methods must not be spoilt by that rounding
-                    mid = _rounded(z.mid(), prec)
-                    err = flint.arb(z.rad()) + abs(flint.arb(z.mid()) - arb_from_mpf(mid))
-                    row_mids.append(mid)
-                    row_errs.append(_rounded(flint.arb(err.upper()), prec))
-                mids[k], errs[k] = row_mids, row_errs
-    for k, (theta, _balls, _work) in enumerate(done):
+    b, db, v0 = cols["b"], cols["db_dtheta"], cols["v0"]
+    precs = []
+    for theta, balls, work in done:
+        # kept at the working precision: rows() rounds once for printing, and comparisons
+        # between methods must not be spoilt by that rounding
+        prec = dps_to_prec(work)
+        precs.append(prec)
         cols["theta"].append(theta)
-        for j, col in enumerate(COLUMNS):
-            cols[col].append(mids[k][j])
-            errors[col].append(errs[k][j])
+        for col, z in zip((b, db, v0), balls, strict=True):
+            man, exp = z.mid().man_exp()
+            col.append(make(from_man_exp(int(man), int(exp), prec, "n")))
     versions = {"mpmath": mpmath.__version__, "python-flint": flint.__version__}
     versions["method"] = m.backend
     if m.integrates_state:
@@ -838,10 +1045,10 @@ def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
         m.name,
         dps,
         cols["theta"],
-        cols["b"],
-        cols["db_dtheta"],
-        cols["v0"],
+        b,
+        db,
+        v0,
         backends=versions,
         guarantee=m.guarantee,
-        errors=errors,
+        errors=_ErrorBounds([balls for _t, balls, _w in done], precs),
     )
