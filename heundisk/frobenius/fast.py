@@ -35,7 +35,7 @@ Below θ = :data:`THETA_FROBENIUS` (0.5 % of a uniform grid) the Frobenius form 
 is evaluated with its logarithm explicitly, from the exact coefficients of
 :mod:`~heundisk.frobenius.recurrence`.
 
-When a disk's tables are built they are **checked**: at both ends and the centre of every region,
+When a disk's tables are built they are **checked**: at both ends of every region,
 and at two points of the Frobenius region, the float64 tables of b1 and b2 are compared with the
 ball path (an independent method: the continuation in t of
 :mod:`~heundisk.frobenius.continuation`), and a disagreement above :math:`2^{-49}` of the size
@@ -69,6 +69,7 @@ __all__ = [
     "THETA_MIN_LOG",
     "evaluate_float64",
     "evaluate_float64_spin",
+    "expansion_groups",
     "region_design",
     "spin_coefficients",
 ]
@@ -251,13 +252,15 @@ def _chebyshev(n: int, prec: int) -> tuple[arb_mat, arb_mat]:
         )
 
 
-def _economize(series: list[list[arb]], h: arb) -> tuple[list[list[arb]], list[float]]:
+def _economize(
+    series: list[list[arb]], h: arb, tails: list[arb]
+) -> tuple[list[list[arb]], list[float]]:
     """Each series lowered on |y| <= h within 2^-_BITS of its size: (coefficients in y, sizes).
 
     With z = y/h, the coefficients a_k h^k are written in Chebyshev polynomials T_i(z); the
-    highest are dropped while their absolute sum, plus an estimate of the Taylor tail beyond
-    the series (twice its last two terms: the terms fall faster than by half), stays below
-    2^-_BITS of the size of the terms Σ |a_k| h^k. |T_i| <= 1 on the region.
+    highest are dropped while their absolute sum, plus `tails` (an estimate of the Taylor tail
+    beyond each series on the region), stays below 2^-_BITS of the size of the terms
+    Σ |a_k| h^k. |T_i| <= 1 on the region.
     """
     n = max(len(a) for a in series)
     W, T = _chebyshev(n, _PREC)
@@ -273,7 +276,7 @@ def _economize(series: list[list[arb]], h: arb) -> tuple[list[list[arb]], list[f
         q = cols[j][: len(a)]
         size = sum((abs(x).upper() for x in q), arb(0))
         limit = size * arb(2) ** -_BITS
-        rest, deg = 2 * (abs(q[-1]).upper() + abs(q[-2]).upper()), n - 1
+        rest, deg = tails[j], n - 1
         while deg > 0:
             nxt = rest + abs(CH[deg, j]).upper()
             if not nxt < limit:
@@ -297,10 +300,41 @@ def _series_terms(ratio: float) -> int:
     return math.ceil(_SERIES_BITS / math.log2(1 / ratio)) + 6
 
 
-def _region_polys(
-    theta0: arb, h: arb, consts: tuple, start: list[tuple[arb, arb]], n: int
-) -> tuple[list[list[list[arb]]], list[list[float]]]:
-    """Economized b, db/dθ and v0 of b1 and of b2 on one region (from b, db/dθ at θ0)."""
+def expansion_groups(
+    design: tuple[tuple[float, float, float], ...],
+) -> list[tuple[int, int, float, float]]:
+    """Runs of consecutive regions that share one Taylor expansion: (first, last, θm, reach).
+
+    A run grows while its half-span stays within κ of its midpoint θm (the ratio every
+    region's own expansion would have), so one series at θm covers it with as many terms;
+    a region alone keeps its own centre.
+
+    Examples
+    --------
+    >>> g = expansion_groups(region_design())
+    >>> g[0][:2] == (0, 0) and g[-1][1] == len(region_design()) - 1
+    True
+    >>> all(reach <= KAPPA * tm * (1 + 1e-12) for _, _, tm, reach in g)
+    True
+    """
+    out = []
+    i = 0
+    while i < len(design):
+        lo, j = design[i][0], i
+        while j + 1 < len(design) and design[j + 1][1] - lo <= KAPPA * (design[j + 1][1] + lo):
+            j += 1
+        hi = design[j][1]
+        if i == j:
+            tm = design[i][2]
+            out.append((i, i, tm, max(hi - tm, tm - lo)))
+        else:
+            out.append((i, j, (lo + hi) / 2, (hi - lo) / 2))
+        i = j + 1
+    return out
+
+
+def _series(theta0: arb, consts: tuple, start: list[tuple[arb, arb]], n: int) -> list[list[arb]]:
+    """The Taylor series of b, db/dθ and v0 at θ0 for b1 and for b2 (from b, db/dθ at θ0)."""
     gamma, delta, A, B, C = consts
     s, c = _sin_cos_series(theta0, n)
     series = []
@@ -310,7 +344,41 @@ def _region_polys(
         bc, bs, ds = _times(a, c, n - 1), _times(a, s, n - 1), _times(da, s, n - 1)
         w = [A * bc[k] + B * bs[k] + C * ds[k] for k in range(n - 1)]
         series += [a, da, w]
-    polys, sizes = _economize(series, h)
+    return series
+
+
+def _region_polys(
+    series: list[list[arb]], d: arb, h: arb
+) -> tuple[list[list[list[arb]]], list[list[float]]]:
+    """Economized b, db/dθ and v0 of b1 and b2 on the region |y| <= h centred d from θm.
+
+    The series at θm are re-expanded at θm + d (exact polynomial shifts in balls); the tail
+    beyond each is estimated by twice its last two terms at the reach |d| + h (the terms fall
+    faster than by half).
+    """
+    reach = abs(d) + h
+    shift = arb_poly([d, 1])
+    n = max(len(a) for a in series)
+    hp, rp = [arb(1)], [arb(1)]
+    for _ in range(n - 1):
+        hp.append(hp[-1] * h)
+        rp.append(rp[-1] * reach)
+    eps = arb(2) ** -_SERIES_BITS
+    shifted, tails = [], []
+    for a in series:
+        m = len(a)
+        c = arb_poly(a)(shift).coeffs() if d != 0 else list(a)
+        c = [*c, *([arb(0)] * (m - len(c)))]
+        tail = 2 * (abs(a[-1]) * rp[m - 1] + abs(a[-2]) * rp[m - 2]).upper()
+        # the top of the shifted series is far below 2^-_SERIES_BITS here: move it to the tail
+        terms = [abs(x).upper() * hp[k] for k, x in enumerate(c)]
+        limit = sum(terms, arb(0)) * eps
+        while len(c) > 3 and tail + terms[len(c) - 1] < limit:
+            tail += terms[len(c) - 1]
+            c.pop()
+        shifted.append(c)
+        tails.append(tail)
+    polys, sizes = _economize(shifted, h, tails)
     return [polys[:3], polys[3:]], [sizes[:3], sizes[3:]]
 
 
@@ -356,22 +424,24 @@ def _basis_tables(disk: Disk) -> dict:
     from .solutions import evaluate_enclosures
 
     design = region_design()
+    groups = expansion_groups(design)
     spin = spin_coefficients(disk.alpha, disk.beta, disk.e)
-    centres = [mpmath.mpf(c) for _, _, c in design]
+    centres = [mpmath.mpf(tm) for _, _, tm, _ in groups]
     start = [evaluate_enclosures(disk, centres, p, q, dps=_CHECK_DPS) for p, q in ((1, 0), (0, 1))]
     regions = []
     with working_precision(_PREC):
         g = arb(fmpq(disk.gamma.numerator, disk.gamma.denominator))
         dl = arb(fmpq(disk.delta.numerator, disk.delta.denominator))
         consts = (g, dl, *spin)
-        for j, (lo, hi, c) in enumerate(design):
-            half = max(hi - c, c - lo)
-            h = arb(half) * (1 + arb(2) ** -30)
-            n = _series_terms(half / c)
-            basis, sizes = _region_polys(arb(c), h, consts, [start[0][j], start[1][j]], n)
-            width = max(len(p) for ps in basis for p in ps)
-            M1, M2 = (_floats(ps, width) for ps in basis)
-            regions.append((c, M1, M2, np.array(sizes)))
+        for k, (first, last, tm, reach) in enumerate(groups):
+            n = _series_terms(reach * (1 + 2**-30) / tm)
+            series = _series(arb(tm), consts, [start[0][k], start[1][k]], n)
+            for lo, hi, c in design[first : last + 1]:
+                h = arb(max(hi - c, c - lo)) * (1 + arb(2) ** -30)
+                basis, sizes = _region_polys(series, arb(c) - arb(tm), h)
+                width = max(len(p) for ps in basis for p in ps)
+                M1, M2 = (_floats(ps, width) for ps in basis)
+                regions.append((c, M1, M2, np.array(sizes)))
     frob, C = _frobenius_table(disk.gamma, disk.delta)
     tables = {
         "lows": np.array([lo for lo, _, _ in design]),
@@ -385,7 +455,7 @@ def _basis_tables(disk: Disk) -> dict:
 
 
 def _check_tables(disk: Disk, tables: dict) -> None:
-    """The float64 tables of b1 and b2 against the ball path at the ends and centres of regions.
+    """The float64 tables of b1 and b2 against the ball path at both ends of every region.
 
     Raises ``RuntimeError`` where b, db/dθ or v0 differ by more than 2^-_CHECK_BITS of the
     size of the terms of the region (in the Frobenius region: of |b| + |θ b'| for b,
@@ -396,9 +466,9 @@ def _check_tables(disk: Disk, tables: dict) -> None:
     design = region_design()
     pts = [THETA_FROBENIUS / 2, THETA_FROBENIUS * 0.99]
     owner = [-1, -1]
-    for j, (lo, hi, c) in enumerate(design):
-        pts += [math.nextafter(lo, 2.0), c, hi]
-        owner += [j, j, j]
+    for j, (lo, hi, _) in enumerate(design):
+        pts += [math.nextafter(lo, 2.0), hi]  # a truncated series errs most at the ends
+        owner += [j, j]
     th = np.array(pts)
     A, B, C = spin_coefficients(disk.alpha, disk.beta, disk.e)
     spin = tables["spin"]
