@@ -9,7 +9,7 @@ three polynomials in y with float64 coefficients:
 
 * b itself, from the Taylor recurrence of (21) multiplied by sin θ (:func:`theta_series`),
   :math:`\sin\theta\, b'' + 3\cos\theta\, b' - (\gamma\sin\theta + \delta\cos\theta)\, b = 0`,
-  run in balls (128 bits) from b and db/dθ at θ0 given by the ball path
+  run in balls (128 bits) from b and db/dθ given by the ball path at the series' centre
   (:func:`~heundisk.frobenius.solutions.evaluate_enclosures`, proven enclosures);
 * db/dθ, the derivative of that series;
 * v0, from the generated linear relation ``v0_from_db`` of :mod:`heundisk.equations._numeric`,
@@ -17,19 +17,20 @@ three polynomials in y with float64 coefficients:
   (:func:`spin_coefficients`), formed as a product of series in balls: no sine, cosine, tangent
   or division per point.
 
-Each series (of b1 and of b2 separately) is computed until its terms fall below
-:math:`2^{-72}` and economized on its region (Chebyshev: the degree is lowered while the
-dropped Chebyshev coefficients, plus an estimate of the Taylor tail, stay below
-:math:`2^{-56}` of the size of the terms :math:`\sum_k |a_k| h^k`, h the region's half-width):
-7 to 13 coefficients remain, 8.2 per point on average over a uniform grid. A solution
-p b1 + q b2 combines the two tables in float64, so its truncation is within :math:`2^{-56}` of
-:math:`|p| S_1 + |q| S_2`, and a new state costs no ball arithmetic. Sorted tilts are cut into
-regions by one ``searchsorted`` (others are sorted first, then put back); a point then costs
-the powers :math:`y^k` of a cache-sized block and its share of one matrix product of those
-powers with the 3 × (n + 1) coefficients. y = θ − θ0 is exact in float64 (Sterbenz: θ/θ0 lies
-in [1/2, 2]), so the only roundings are those of the coefficients and of the sums (a few ulp of
-the size of the terms; measured against the 50-digit path in the tests and the benchmark, not
-proven).
+The series (of b1 and of b2 separately) are computed at some 47 centres, one per run of
+neighbouring regions (:func:`expansion_groups`), to terms below :math:`2^{-72}`, re-expanded at
+each region's centre by an exact polynomial shift in balls, and economized on the region
+(Chebyshev: the degree is lowered while the dropped Chebyshev coefficients, plus an estimate of
+the Taylor tail, stay below :math:`2^{-56}` of the size of the terms :math:`\sum_k |a_k| h^k`, h
+the region's half-width): 7 to 13 coefficients remain, 8.2 per point on average over a uniform
+grid. A solution p b1 + q b2 combines the two tables in float64, so its truncation is within
+:math:`2^{-56}` of :math:`|p| S_1 + |q| S_2`, and a new state costs no ball arithmetic. Sorted
+tilts are cut into regions by one ``searchsorted`` (others are sorted first, then put back); a
+point then costs the powers :math:`y^k` of a cache-sized block and its share of one matrix
+product of those powers with the 3 × (n + 1) coefficients. y = θ − θ0 is exact in float64
+(Sterbenz: θ/θ0 lies in [1/2, 2]), so the only roundings are those of the coefficients and of
+the sums (a few ulp of the size of the terms; measured against the 50-digit path in the tests
+and the benchmark, not proven).
 
 Below θ = :data:`THETA_FROBENIUS` (0.5 % of a uniform grid) the Frobenius form in t = tan(θ/2)
 is evaluated with its logarithm explicitly, from the exact coefficients of
@@ -64,6 +65,7 @@ from ..parameters import Disk
 from .recurrence import log_series, regular_series
 
 __all__ = [
+    "HALF_WIDTH",
     "KAPPA",
     "THETA_FROBENIUS",
     "THETA_MIN_LOG",
