@@ -74,6 +74,7 @@ __all__ = [
     "expansion_groups",
     "region_design",
     "spin_coefficients",
+    "theta_series",
 ]
 
 #: Half-width of a region over its centre θ0 (the distance to the singular point θ = 0).
