@@ -121,9 +121,10 @@ def float64_rows() -> tuple[float, float, float, float, float]:
     setup = time.perf_counter() - t
     sec = _best(lambda: solve(DISK, th, solution=STATE, dps=None), 5)
     got = solve(DISK, th, solution=STATE, dps=None)
-    t = time.perf_counter()
+    # DOP853 warm: scipy imported and one call made first, then the best of 3 (as for our path)
+    dop853(DISK, th[:10], float(mpmath.pi / 4), 1.0, 0.5)
+    sec_d = _best(lambda: dop853(DISK, th, float(mpmath.pi / 4), 1.0, 0.5))
     b_d, db_d, v_d = dop853(DISK, th, float(mpmath.pi / 4), 1.0, 0.5)
-    sec_d = time.perf_counter() - t
     idx = np.linspace(0, th.size - 1, 200).astype(int)
     mths = [mpmath.mpf(float(x)) for x in th[idx]]
     ref = solve(DISK, mths, solution=STATE, dps=50)
@@ -217,8 +218,8 @@ def rows(quick: bool) -> list[tuple[str, str, str, str]]:
             "float64, 10⁶ points of a particular solution (a state) with db/dθ and v0",
             f"{_ms(sec)} (setup {_ms(setup)}), error {err:.1e} of the terms",
             "≤ 25 ms, ≤ 1e-15, ≥ 100× DOP853",
-            f"{sec_d / sec:.0f}× faster than scipy DOP853 ({_ms(sec_d)} at rtol 3e-14, its "
-            f"best; error {err_d:.1e})",
+            f"{sec_d / sec:.0f}× faster than scipy DOP853, warm ({_ms(sec_d)} at rtol 3e-14, "
+            f"its best; error {err_d:.1e})",
         )
     )
     t_all = _best(lambda: _cli("--theta", GRID, "--dps", "50", "--method", "all"), 1)
