@@ -261,18 +261,18 @@ def _lowest(thetas: Sequence[object]) -> mpmath.mpf:
 
     Exact binary tilts (mpf, as the front end passes them) are checked through the smallest and
     the largest alone: the domain is an interval. Any failure is reported as the tilt-by-tilt
-    check reports it (the first offending tilt). A ball (flint.arb) counts by its lower end.
+    check reports it (the first offending tilt). A ball (flint.arb) counts by its midpoint: the
+    front end that made it has checked the exact tilt against the bound (a ball of the tilt
+    1e-20 reaches a little below 1e-20).
     """
     import flint
 
     from .balls import arb_to_mpf
 
     if any(isinstance(t, flint.arb) for t in thetas):
-        # tilt balls (from a front end that has validated them): their lower ends
+        # tilt balls (from a front end that has validated them): their midpoints
         with mpmath.workdps(20):
-            thetas = [
-                arb_to_mpf(flint.arb(t.lower())) if isinstance(t, flint.arb) else t for t in thetas
-            ]
+            thetas = [arb_to_mpf(t.mid()) if isinstance(t, flint.arb) else t for t in thetas]
     exact = [t for t in thetas if isinstance(t, mpmath.mpf) and mpmath.isfinite(t)]
     if len(exact) == len(thetas):
         with mpmath.workdps(20):

@@ -753,14 +753,23 @@ def _state_values(m, disk, pts, solution, state, work) -> list[tuple]:
     half = _half_pi_down(work + 10)  # where the legs meet, 10 digits finer than the rest
     out: list[tuple | None] = [None] * len(pts)
 
+    balls = m.encloses_tilts
+
     def run(start: Start, ks: list[int], flip: bool, extra: list[mpmath.mpf]) -> list:
-        points = [pts[k].point for k in ks] + extra
+        points: list = (
+            [pts[k].point_ball() for k in ks] + [flint.arb.pi() / 2 for _ in extra]
+            if balls
+            else [pts[k].point for k in ks] + extra
+        )
         # the leg that ends at π/2 starts the other: it carries 10 more digits
         vals = m.integrate(disk, points, start, work + 10 if extra else work)
         res = []
         for j, v in enumerate(vals):
-            r = pts[ks[j]].radius if j < len(ks) else _half_radius(points[j], work + 10)
-            b, v0 = _shift((v.b, v.v0), _shift_matrix(matrix, points[j], r), r)
+            if balls:  # the method's balls hold the whole tilt ball: no Picard step
+                b, v0 = v.b, v.v0
+            else:
+                r = pts[ks[j]].radius if j < len(ks) else _half_radius(points[j], work + 10)
+                b, v0 = _shift((v.b, v.v0), _shift_matrix(matrix, points[j], r), r)
             res.append((b, -v0 if flip else v0))
         return res
 
@@ -931,9 +940,16 @@ def _check_domain(m: Method, thetas: list, solution, planar: bool) -> None:
     items = [(t, "theta") for t in thetas]
     if isinstance(solution, InitialState):
         items.append((solution.theta0, "theta0"))
+    floor = float(lower) * 2 + 1e-12  # far enough above the bound for a float estimate
     with mpmath.workdps(30):
         low = parse_theta(lower, 30) if lower != "0" else None
         for value, name in items:
+            if type(value) is ExactTilt:
+                # a grid point lies in (0, π/2]: only the lower bound is in question, and a
+                # float estimate of a + b·π decides it unless a and b·π nearly cancel
+                a, b = value._a[0] / value._a[1], value._b[0] / value._b[1]
+                if abs(a) < 8 and abs(b) < 8 and a + b * math.pi > floor:
+                    continue
             th = parse_theta(value, 30, name, planar=planar)
             if low is None:
                 continue

@@ -38,6 +38,7 @@ class OdeMethod(Method):
     name = "ode"
     guarantee = ODE_GUARANTEE
     integrates_state = True
+    encloses_tilts = True
     theta_min = "1e-20"
     backend = "heundisk.integrate (Taylor series of (17)-(18))"
 
@@ -54,17 +55,26 @@ class OdeMethod(Method):
     def integrate(
         self, disk: Disk, thetas: Sequence[mpmath.mpf], start: Start, dps: int
     ) -> list[StateValues]:
-        """Balls of b and v0 by :func:`heundisk.integrate.enclose` from `start`."""
+        """Balls of b and v0 by :func:`heundisk.integrate.enclose` from `start`.
+
+        Tilts given as balls (the front end's, ``encloses_tilts``) are enclosed whole, and the
+        balls of one working precision are returned uncertified: the front end checks every
+        value and asks again with more digits.
+        """
+        from flint import arb
+
         from ..integrate import enclose
 
+        points = list(thetas)
         b, v0 = enclose(
             disk,
-            list(thetas),
+            points,
             start.theta0,
             start.b0,
             start.v00,
             dps=dps,
             initial_digits=start.digits,
+            certify=not any(isinstance(t, arb) for t in points),
         )
         out = []
         for x, y in zip(b, v0, strict=True):
