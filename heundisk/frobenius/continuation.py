@@ -150,9 +150,9 @@ class OrdinaryCentre:
             # drop the computed terms that the size of the terms does not need (b1, analytic
             # at t = 0, needs about half of them): their sum goes into the tails
             (c1, n1), (c2, n2) = self.cuts
-            n = n1 if q == 0 else n2 if p == 0 else max(n1, n2)
+            n = n1 if _is_zero(q) else n2 if _is_zero(p) else max(n1, n2)
             for w, c in ((p, c1), (q, c2)):
-                if w != 0:
+                if not _is_zero(w):
                     rv, rd = _tail_sums(c, n, self.h)
                     tv, td = (tv + abs(w) * rv).abs_upper(), (td + abs(w) * rd).abs_upper()
             P = arb_poly(P.coeffs()[: n + 1])
@@ -162,6 +162,12 @@ class OrdinaryCentre:
             eta = float(self.eta.abs_upper())
             return TaperedPoly(P, prec, eta), TaperedPoly(dP, prec, eta), tv, td
         return P, dP, tv, td
+
+
+def _is_zero(w: arb) -> bool:
+    # exactly zero; a ball around 0 is not (arb's `w != 0` is False for it: "not certainly
+    # different"), and its part of the cut remainder must be counted
+    return bool(w.is_exact() and w.is_zero())
 
 
 def _tail_sums(absc: list[arb], n: int, h: arb) -> tuple[arb, arb]:

@@ -45,8 +45,11 @@ def _coefficient(value: object, name: str) -> Fraction | mpmath.mpf:
     return to_fraction(value, name)
 
 
-def _to_arb(value: Fraction | mpmath.mpf) -> arb:
-    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball
+def _to_arb(value: Fraction | mpmath.mpf | arb) -> arb:
+    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball; an arb
+    # is the caller's enclosure of the coefficient and is used as it is (its radius included)
+    if isinstance(value, arb):
+        return value
     if isinstance(value, mpmath.mpf):
         return arb_from_mpf(value)
     return arb_from_fraction(value)
@@ -55,13 +58,15 @@ def _to_arb(value: Fraction | mpmath.mpf) -> arb:
 def evaluate_balls(
     exp: Expansions,
     thetas: list[mpmath.mpf | arb],
-    p: Fraction | mpmath.mpf,
-    q: Fraction | mpmath.mpf,
+    p: Fraction | mpmath.mpf | arb,
+    q: Fraction | mpmath.mpf | arb,
 ) -> list[tuple[arb, arb]]:
     """Balls of b = p b1 + q b2 and db/dθ at each θ, at ``exp.prec``.
 
     An mpf θ is the exact binary number it holds; an arb θ is an enclosure of the tilt (from
-    :func:`~heundisk.balls.theta_ball`), whose radius is carried into the results.
+    :func:`~heundisk.balls.theta_ball`), whose radius is carried into the results. Likewise p
+    and q: a Fraction or an mpf is exact, an arb is an enclosure (e.g. the coefficients of a
+    physical state, themselves computed in balls) and every value it may take is covered.
     """
     with working_precision(exp.prec):
         p, q = _to_arb(p), _to_arb(q)

@@ -1,0 +1,86 @@
+"""`evaluate_balls` with p and q given as flint balls (the coefficients of a physical state).
+
+References are independent: b = p b1 + q b2 from the hypergeometric connection formulas at
+twice the digits, at the exact corners of the coefficient balls.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+from flint import arb
+
+from heundisk import Disk
+from heundisk.balls import arb_from_mpf, working_precision
+from heundisk.frobenius.continuation import centres_for, expansions
+from heundisk.frobenius.solutions import evaluate_balls
+from heundisk.hypergeometric import evaluate as hyp_evaluate
+
+DPS = 50
+PREC = 224
+TILTS = ["1/100", "pi/6", "1", "pi/2"]
+
+
+def _thetas() -> list[mpmath.mpf]:
+    with mpmath.workprec(PREC + 40):
+        return [mpmath.mpf(1) / 100, mpmath.pi / 6, mpmath.mpf(1), mpmath.pi / 2]
+
+
+def _exp():
+    toy = Disk.euler_toy()
+    return expansions(toy.gamma, toy.delta, PREC, centres_for(PREC))
+
+
+def _reference(p: Fraction, q: Fraction) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
+    ths = _thetas()
+    with mpmath.workdps(2 * DPS + 10):
+        return hyp_evaluate(Disk.euler_toy(), ths, p, q, dps=2 * DPS + 10)
+
+
+def test_exact_arb_coefficients_give_the_fraction_results():
+    exp, ths = _exp(), _thetas()
+    p, q = Fraction(7, 10), Fraction(-3, 10)
+    with working_precision(PREC):
+        pb, qb = arb(7) / 10, arb(-3) / 10
+    a = evaluate_balls(exp, ths, p, q)
+    b = evaluate_balls(exp, ths, pb, qb)
+    with working_precision(2 * PREC):
+        for (v, d), (w, e), (rv, rd) in zip(a, b, _reference(p, q), strict=True):
+            assert v.overlaps(w) and d.overlaps(e)
+            assert w.contains(arb_from_mpf(rv)) and e.contains(arb_from_mpf(rd))
+            assert w.rel_accuracy_bits() > PREC - 30
+
+
+def test_a_coefficient_radius_is_carried_into_the_results():
+    """Every corner (p ± r, q ± r) of the coefficient balls lies inside the result balls; the
+    check fails when the radius is dropped (the balls of the midpoints miss the corners)."""
+    exp, ths = _exp(), _thetas()
+    r = Fraction(1, 10**20)
+    p, q = Fraction(7, 10), Fraction(-3, 10)
+    with working_precision(PREC):
+        pb = arb(7) / 10 + arb(0, float(r))
+        qb = arb(-3) / 10 + arb(0, float(r))
+        pm, qm = arb(7) / 10, arb(-3) / 10
+    wide = evaluate_balls(exp, ths, pb, qb)
+    tight = evaluate_balls(exp, ths, pm, qm)
+    for sp in (-1, 1):
+        for sq in (-1, 1):
+            ref = _reference(p + sp * r, q + sq * r)
+            with working_precision(2 * PREC):
+                for (v, d), (tv, _td), (rv, rd) in zip(wide, tight, ref, strict=True):
+                    assert v.contains(arb_from_mpf(rv)) and d.contains(arb_from_mpf(rd))
+                    assert not tv.contains(arb_from_mpf(rv))
+
+
+def test_a_coefficient_ball_around_zero_keeps_its_share_of_the_cut_remainder():
+    """q = [0 ± r] is not zero: the remainder of the cut b2 series counts (at least as for
+    q = r exactly). arb's `q != 0` is False for such a ball, so a test on it would drop it."""
+    exp = _exp()
+    oc = exp.centres[len(exp.centres) // 2]
+    assert oc.cuts is not None
+    r = 1e-3
+    with working_precision(PREC):
+        *_, tv_ball, td_ball = oc.combined(arb(1), arb(0, r))
+        *_, tv_exact, td_exact = oc.combined(arb(1), arb(r))
+    assert tv_ball >= tv_exact and td_ball >= td_exact
