@@ -84,3 +84,18 @@ def test_a_coefficient_ball_around_zero_keeps_its_share_of_the_cut_remainder():
         *_, tv_ball, td_ball = oc.combined(arb(1), arb(0, r))
         *_, tv_exact, td_exact = oc.combined(arb(1), arb(r))
     assert tv_ball >= tv_exact and td_ball >= td_exact
+
+
+def test_tapered_horner_at_a_ball_around_zero_is_finite():
+    """A point next to a centre gives x = [0 ± r]; flint's ``arb ** int`` is NaN there, so the
+    tapered Horner must not use it (θ = π/2 exactly at 1000 digits hit this)."""
+    from flint import arb_poly
+
+    from heundisk.frobenius.horner import TaperedPoly
+
+    with working_precision(3400):
+        P = arb_poly([arb(1) / (k + 1) for k in range(200)])
+        x = arb(0, 1) * arb(10) ** -1000
+        assert not (x**3).is_finite()  # the flint behaviour this guards against
+        v = TaperedPoly(P, 3400, 1 / 14)(x)
+        assert v.is_finite() and v.contains(1) and 0 < v.rad() < arb(10) ** -990

@@ -77,6 +77,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from fractions import Fraction
 
 from flint import arb
 
@@ -87,6 +88,7 @@ __all__ = [
     "frobenius_exponent",
     "log_exponent_ok",
     "majorant_constant",
+    "majorant_constant_scaled",
     "ordinary_constants",
     "ordinary_exponent",
     "tail_bounds",
@@ -168,6 +170,25 @@ def majorant_constant(coeffs: list[arb], R: arb, s: int) -> arb:
             K = max(K, v.abs_upper())
             Rm = Rm * R
         return K
+
+
+def majorant_constant_scaled(
+    A: list[int], E: list[int], frac_bits: int, s: int, ratio: Fraction
+) -> arb:
+    """:func:`majorant_constant` from fixed-point scaled coefficients (an upper bound).
+
+    With |a_m ρ^m 2^frac_bits - A_m| <= E_m (:func:`~.recurrence.taylor_basis_fixed`) and
+    R = ρ · ratio (ratio >= 1 rational), |a_m| R^m / (m+1)^s <= (|A_m| + E_m) ratio^m /
+    ((m+1)^s 2^frac_bits), a ratio of integers: Python's true division rounds it to the nearest
+    float, and the next float up is an upper bound.
+    """
+    u, w = ratio.numerator, ratio.denominator
+    best = 0.0
+    um, wm = 1, 1
+    for m, (a, e) in enumerate(zip(A, E, strict=True)):
+        best = max(best, (abs(a) + e) * um / ((m + 1) ** s * wm << frac_bits))
+        um, wm = um * u, wm * w
+    return arb(math.nextafter(best, math.inf))
 
 
 def tail_bounds(K: arb, s: int, N: int, eta: arb, R: arb) -> tuple[arb, arb]:

@@ -35,8 +35,8 @@ from flint import arb, arb_poly, fmpq
 from ..balls import arb_from_fraction, working_precision
 from . import bounds
 from .horner import TAPER_PREC, TaperedPoly, at_rational
-from .recurrence import shifted_polynomials, taylor_basis_exact
-from .series import FrobeniusCentre, frobenius_centre
+from .recurrence import shifted_polynomials, taylor_basis_exact, taylor_basis_fixed
+from .series import FrobeniusCentre, _with_error, frobenius_centre
 
 __all__ = ["CENTRES", "Expansions", "design", "expansions", "region_bounds"]
 
@@ -163,11 +163,45 @@ class OrdinaryCentre:
             return TaperedPoly(P, prec, eta), TaperedPoly(dP, prec, eta), tv, td
         return P, dP, tv, td
 
+    def point_polys(self, p: arb, q: arb) -> tuple[arb_poly | TaperedPoly, arb_poly | TaperedPoly]:
+        """Polynomials in x = t - t0 of b = p b1 + q b2 and of db/dθ, their tails included.
+
+        The same series and tails as :meth:`combined`; what a point of the region evaluates
+        (two polynomial calls and nothing else, see :func:`_point_polys`).
+        """
+        P, dP, tv, td = self.combined(p, q)
+        if isinstance(P, TaperedPoly) and isinstance(dP, TaperedPoly):
+            P, dP = P.poly, dP.poly
+        h = self.eta * self.t0b
+        return _point_polys(P, dP, tv, td, self.t0b, h)  # type: ignore[arg-type]
+
 
 def _is_zero(w: arb) -> bool:
     # exactly zero; a ball around 0 is not (arb's `w != 0` is False for it: "not certainly
     # different"), and its part of the cut remainder must be counted
     return bool(w.is_exact() and w.is_zero())
+
+
+def _point_polys(
+    P: arb_poly, dP: arb_poly, tv: arb, td: arb, t0: arb, h: arb
+) -> tuple[arb_poly | TaperedPoly, arb_poly | TaperedPoly]:
+    """The two polynomials a point of a region evaluates: b and db/dθ, tails included.
+
+    db/dθ = (1+t²)/2 · db/dt, and at t = t0 + x the factor is the polynomial
+    (1+t0²)/2 + t0 x + x²/2, multiplied into dP once here instead of at every point; the
+    derivative tail `td` is scaled by the factor's maximum on |x| <= h, (1+(t0+h)²)/2.
+    """
+    half = arb(1) / 2
+    factor = arb_poly([(1 + t0 * t0) * half, t0, half])
+    with working_precision(64):
+        scale = ((1 + (t0 + h) ** 2) / 2).abs_upper()
+    V = _with_error(P, tv)
+    D = _with_error(factor * dP, (td * scale).abs_upper())
+    prec = flint.ctx.prec
+    if prec > TAPER_PREC:
+        eta = float((h / t0).abs_upper())
+        return TaperedPoly(V, prec, eta), TaperedPoly(D, prec, eta)
+    return V, D
 
 
 def _tail_sums(absc: list[arb], n: int, h: arb) -> tuple[arb, arb]:
@@ -231,6 +265,17 @@ class _Evaluator:
             xb = arb_from_fraction(x)
             v, d = self.P(xb), self.dP(xb)
         return v + arb(0, tv), d + arb(0, td)
+
+
+def _unscaled(A: list[int], E: list[int], r: int, frac_bits: int) -> list[arb]:
+    """Balls of a_m = ã_m 2^(rm) from A_m ± E_m ≈ ã_m 2^frac_bits.
+
+    Exact up to the rounding of the midpoint to the working precision, which the ball includes.
+    """
+    return [
+        arb((a, r * m - frac_bits), (err, r * m - frac_bits))
+        for m, (a, err) in enumerate(zip(A, E, strict=True))
+    ]
 
 
 def _tapered(bits: int, eta: float) -> Callable[[int], int] | None:
@@ -297,11 +342,24 @@ def _build(
             N = int(N * 1.25) + 8
         # exact P2, P1, P0 at the dyadic t0: the recurrence runs on integer coefficients
         polys = shifted_polynomials(*(fmpq(x.numerator, x.denominator) for x in (gamma, delta, t0)))
-        L1, L2 = taylor_basis_exact(
-            polys, [(one, zero), (zero, one)], N + 1, _tapered(bits, float(h / t0))
-        )
-        KL1 = bounds.majorant_constant(L1, t0b, s)
-        KL2 = bounds.majorant_constant(L2, t0b, s)
+        if prec <= TAPER_PREC:
+            # integers with proven error bounds (no ball operation per step), then balls
+            # scale ρ = 2^-r <= t0: the scaled coefficients are bounded, shifts replace powers
+            r = max(0, -math.floor(math.log2(t0)))
+            while Fraction(1, 2**r) > t0:
+                r += 1
+            frac = bits + 32
+            (A1, E1), (A2, E2) = taylor_basis_fixed(polys, r, N + 1, frac)
+            L1, L2 = _unscaled(A1, E1, r, frac), _unscaled(A2, E2, r, frac)
+            # the majorant's R^m = t0^m = ρ^m (t0/ρ)^m: the ratio's powers as exact integers
+            KL1 = bounds.majorant_constant_scaled(A1, E1, frac, s, t0 * 2**r)
+            KL2 = bounds.majorant_constant_scaled(A2, E2, frac, s, t0 * 2**r)
+        else:
+            L1, L2 = taylor_basis_exact(
+                polys, [(one, zero), (zero, one)], N + 1, _tapered(bits, float(h / t0))
+            )
+            KL1 = bounds.majorant_constant(L1, t0b, s)
+            KL2 = bounds.majorant_constant(L2, t0b, s)
         P1, P2 = arb_poly(L1), arb_poly(L2)
         # one evaluator per series for both boundaries of the region (|x| <= eta t0 at each)
         ev1, ev2 = _Evaluator(P1, float(eta.abs_upper())), _Evaluator(P2, float(eta.abs_upper()))

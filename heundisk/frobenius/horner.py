@@ -41,12 +41,30 @@ class TaperedPoly:
 
     def __call__(self, x: arb) -> arb:
         """P(x) as a ball (x at the full precision; rounded per block)."""
-        y = x**self.B
+        y = _power(x, self.B)
         acc = arb(0)
         for Pj, pj in reversed(self.blocks):
             with working_precision(min(pj, self.prec)):
                 acc = acc * (y * 1) + Pj(x * 1)
         return acc
+
+
+def _power(x: arb, n: int) -> arb:
+    """x**n (n >= 1) by repeated squaring.
+
+    flint's ``arb ** int`` is NaN for a ball around 0 (a point next to a centre, x = [0 ± r]);
+    products are not.
+    """
+    y = x
+    n -= 1
+    while n:
+        # invariant: the result is y * x**n
+        if n & 1:
+            y = y * x
+        n >>= 1
+        if n:
+            x = x * x
+    return y
 
 
 #: Above this working precision the tapered Horner pays for its bookkeeping.

@@ -372,3 +372,63 @@ def log_series_exact(
         div = L * k * (k - 2)
         d.append(Fraction(s) / div if isinstance(s, int | Fraction) else s / div)
     return _exact_like(one, C), d
+
+
+def taylor_basis_fixed(
+    polys: tuple[list, ...], r: int, n: int, frac_bits: int
+) -> list[tuple[list[int], list[int]]]:
+    """The local basis L1 (b = 1, b' = 0), L2 (b = 0, b' = 1) at t0 in fixed point.
+
+    The scaled coefficients ã_m = a_m ρ^m, ρ = 2^-r <= t0 (bounded by the majorant
+    K (m+1)^s (ρ/t0)^m, R = t0, so one absolute scale serves them all), are kept as integers
+    A_m ≈ ã_m 2^frac_bits with proven error bounds E_m, |A_m - ã_m 2^frac_bits| <= E_m. A step
+    of the integer recurrence of :func:`taylor_basis_exact` multiplied by ρ^(m+2) is
+
+        div_m ã_{m+2} = Σ_k c_k(m) ρ^k ã_{m+2-k},
+
+    summed exactly in integers (ρ^k = 2^-rk: shifts) and divided once with rounding down
+    (error < 1); the errors carried in are propagated by the same coefficients in absolute
+    value, rounded up. Exact integer arithmetic throughout: the bounds hold without any
+    floating-point argument.
+
+    Returns, for L1 and L2, the lists (A_m) and (E_m), m < n.
+
+    Examples
+    --------
+    >>> g, d, t0 = Fraction(3), Fraction(1, 5), Fraction(1, 2)
+    >>> (A, E), _ = taylor_basis_fixed(shifted_polynomials(g, d, t0), 1, 6, 60)
+    >>> ref = _taylor_reference(g, d, t0, 1, 0, 6)
+    >>> all(abs(A[m] - ref[m] * Fraction(1, 2**m) * 2**60) <= E[m] for m in range(6))
+    True
+    """
+    import math
+
+    p2, p1, p0 = polys
+    den = math.lcm(*(int(x.denominator) for x in (*p2, *p1, *p0)))
+    P2, P1, P0 = ([int(x * den) for x in P] for P in (p2, p1, p0))
+    P0k = (0, 0, *P0, 0)
+    if frac_bits < r:
+        raise ValueError("frac_bits must be at least r")
+    out = [([1 << frac_bits, 0][:n], [0, 0][:n]), ([0, 1 << (frac_bits - r)][:n], [0, 0][:n])]
+    (A1, E1), (A2, E2) = out
+    for m in range(n - 2):
+        div = -P2[0] * (m + 2) * (m + 1) << (5 * r)
+        sg = -1 if div < 0 else 1
+        div *= sg
+        s1 = s2 = e1 = e2 = 0
+        for k in range(1, min(5, m + 2) + 1):
+            j = m + 2 - k
+            c = P2[k] * (j * (j - 1)) + P1[k - 1] * j + P0k[k]
+            if c:
+                # c ρ^k with the common denominator 2^(5r) of the five powers cleared
+                c = sg * c << (r * (5 - k))
+                ac = abs(c)
+                s1 += c * A1[j]
+                s2 += c * A2[j]
+                e1 += ac * E1[j]
+                e2 += ac * E2[j]
+        A1.append(s1 // div)  # floor: error in [0, 1)
+        A2.append(s2 // div)
+        E1.append(-(-e1 // div) + 1)
+        E2.append(-(-e2 // div) + 1)
+    return out

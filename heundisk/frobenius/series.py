@@ -15,12 +15,13 @@ from fractions import Fraction
 import flint
 from flint import arb, arb_poly
 
+from ..balls import working_precision
 from ..errors import PrecisionLossError
 from . import bounds
 from .horner import TAPER_PREC, TaperedPoly
 from .recurrence import log_series, log_series_exact, regular_series, regular_series_exact
 
-__all__ = ["FrobeniusCentre", "frobenius_centre"]
+__all__ = ["FrobeniusCentre", "FrobeniusPoints", "frobenius_centre"]
 
 
 @dataclass
@@ -86,6 +87,68 @@ class FrobeniusCentre:
         val = w * b1 + q * inv2 * D
         der = w * b1t + q * self.C * b1 * inv + q * inv2 * (Dt - 2 * inv * D)
         return val, der
+
+
+class FrobeniusPoints:
+    """B = p b1 + q b2 and dB/dθ at points of 0 < t <= eta, for one (p, q).
+
+    The per-point form of :meth:`FrobeniusCentre.evaluate`.
+
+    With w = p + q C ln t, B = w b1 + q t⁻² D and, from db/dθ = (1+t²)/2 · db/dt,
+
+        dB/dθ = w F(t) + q t⁻³ H(t),  F = (1+t²)/2 · b1',
+        H = (1+t²)/2 · (t D' - 2 D + C t² b1),
+
+    F and H polynomials formed once; every tail (value and derivative of b1 and of D) is put
+    into the constant coefficient of the polynomial it belongs to, scaled by the maximum of its
+    factor on 0 < t <= eta, so that a point costs four polynomial calls, a logarithm and a few
+    products (two calls for b1 alone, q = 0 exactly).
+    """
+
+    def __init__(self, fc: FrobeniusCentre, p: arb, q: arb, prec: int):
+        tv1, td1, tvD, tdD = fc.tails()
+        T = fc.eta
+        c = arb_poly(fc.c.coeffs())
+        d = arb_poly(fc.d.coeffs())
+        t = arb_poly([0, 1])
+        half = (1 + t * t) * (arb(1) / 2)
+        with working_precision(64):
+            sc = ((1 + T * T) / 2).abs_upper()
+            eF = (sc * td1).abs_upper()
+            eH = (sc * (T * tdD + 2 * tvD + abs(fc.C) * T * T * tv1)).abs_upper()
+        F = half * c.derivative()
+        H = half * (t * d.derivative() - 2 * d + fc.C * t * t * c)
+        polys: list[arb_poly | TaperedPoly] = [
+            _with_error(c, tv1),
+            _with_error(F, eF),
+            _with_error(d, tvD),
+            _with_error(H, eH),
+        ]
+        if prec > TAPER_PREC:
+            eta = float(T.abs_upper())
+            polys = [TaperedPoly(P, prec, eta) for P in polys]
+        self.b1, self.F, self.D, self.H = polys
+        self.p, self.q = p, q
+        self.qC = q * fc.C
+        self.log_free = bool(q.is_exact() and q.is_zero())
+
+    def __call__(self, t: arb) -> tuple[arb, arb]:
+        """(B, dB/dθ) at t, a ball in 0 < t <= eta."""
+        if self.log_free:
+            return self.p * self.b1(t), self.p * self.F(t)
+        w = self.p + self.qC * t.log()
+        inv = 1 / t
+        qi2 = self.q * inv * inv
+        val = w * self.b1(t) + qi2 * self.D(t)
+        der = w * self.F(t) + qi2 * inv * self.H(t)
+        return val, der
+
+
+def _with_error(P: arb_poly, err: arb) -> arb_poly:
+    """P with [-err, err] added to its constant coefficient (P(x) + [-err, err] in one call)."""
+    c = P.coeffs() or [arb(0)]
+    c[0] = c[0] + arb(0, err)
+    return arb_poly(c)
 
 
 def frobenius_centre(

@@ -13,7 +13,7 @@ precision, and after a cap :class:`~heundisk.errors.PrecisionLossError` is raise
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from fractions import Fraction
 
 import mpmath
@@ -24,6 +24,7 @@ from ..balls import arb_from_fraction, arb_from_mpf, mpf_from_arb, theta_ball, w
 from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
 from .continuation import Expansions, centres_for, expansions
+from .series import FrobeniusPoints
 
 __all__ = ["evaluate", "evaluate_balls", "evaluate_enclosures", "log_solution", "regular_solution"]
 
@@ -70,28 +71,37 @@ def evaluate_balls(
     """
     with working_precision(exp.prec):
         p, q = _to_arb(p), _to_arb(q)
-        ts = [((th if isinstance(th, arb) else arb_from_mpf(th)) / 2).tan() for th in thetas]
-        regions = [exp.locate(float(t.mid())) for t in ts]
-        cache: dict[int, tuple] = {}
+        half = [_half_angle(th) for th in thetas]
+        frob: FrobeniusPoints | None = None
+        regions: dict[int, tuple[Callable[[arb], arb], Callable[[arb], arb], arb]] = {}
         out: list[tuple[arb, arb]] = []
-        for t, r in zip(ts, regions, strict=True):
-            if r not in cache:
-                if r == 0:
-                    tails = exp.frob.tails()
-                    cache[r] = (*tails, *exp.frob.error_balls(tails))
-                    frob = exp.frob.tapered()
-                else:
-                    P, dP, tv, td = exp.centres[r - 1].combined(p, q)
-                    cache[r] = (P, dP, arb(0, tv), arb(0, td))
+        locate = exp.locate
+        for h in half:
+            t = h.tan()
+            r = locate(float(t.mid()))
             if r == 0:
-                val, der = frob.evaluate(t, p, q, cache[r])
-            else:
-                P, dP, ev, ed = cache[r]
-                x = t - exp.centres[r - 1].t0b
-                val = P(x) + ev
-                der = dP(x) + ed
-            out.append((val, der * (1 + t * t) / 2))
+                if frob is None:
+                    frob = FrobeniusPoints(exp.frob, p, q, exp.prec)
+                out.append(frob(t))
+                continue
+            k = regions.get(r)
+            if k is None:
+                oc = exp.centres[r - 1]
+                k = regions[r] = (*oc.point_polys(p, q), oc.t0b)
+            V, D, t0 = k
+            x = t - t0
+            out.append((V(x), D(x)))
         return out
+
+
+def _half_angle(th: mpmath.mpf | arb) -> arb:
+    """θ/2 as a ball: exact for an mpf θ (its exponent lowered by one), halved for an arb."""
+    if isinstance(th, arb):
+        return th / 2
+    sign, man, e, _bc = th._mpf_
+    if not man:
+        return arb_from_mpf(th) / 2  # 0 (refused before) or a special value: as before
+    return arb((-int(man) if sign else int(man), int(e) - 1))
 
 
 def _parse_thetas(values: list[object], prec: int) -> list[mpmath.mpf]:
