@@ -270,12 +270,23 @@ class _Evaluator:
 def _unscaled(A: list[int], E: list[int], r: int, frac_bits: int) -> list[arb]:
     """Balls of a_m = ã_m 2^(rm) from A_m ± E_m ≈ ã_m 2^frac_bits.
 
-    Exact up to the rounding of the midpoint to the working precision, which the ball includes.
+    The midpoint A_m 2^(rm - frac_bits) is rounded to the working precision (the ball includes
+    the rounding); the radius E_m 2^(rm - frac_bits) is added as a float rounded up (normal
+    floats: rm - frac_bits > -800 for the precisions this serves, at most 700 bits).
     """
-    return [
-        arb((a, r * m - frac_bits), (err, r * m - frac_bits))
-        for m, (a, err) in enumerate(zip(A, E, strict=True))
-    ]
+    out = []
+    scale = arb(2) ** -frac_bits  # exact
+    step = arb(2) ** r
+    up = math.inf
+    for m, (a, err) in enumerate(zip(A, E, strict=True)):
+        x = arb(a) * scale
+        if err:
+            x += arb(
+                0, math.nextafter(math.ldexp(math.nextafter(float(err), up), r * m - frac_bits), up)
+            )
+        out.append(x)
+        scale *= step
+    return out
 
 
 def _tapered(bits: int, eta: float) -> Callable[[int], int] | None:
