@@ -99,3 +99,45 @@ def test_tapered_horner_at_a_ball_around_zero_is_finite():
         assert not (x**3).is_finite()  # the flint behaviour this guards against
         v = TaperedPoly(P, 3400, 1 / 14)(x)
         assert v.is_finite() and v.contains(1) and 0 < v.rad() < arb(10) ** -990
+
+
+def test_cut_frobenius_series_keep_their_enclosures():
+    """Near t = 0 the series of b1 and D are cut where their size allows (the computed remainder
+    joins the tail): every ball still holds the direct mpmath summation at 2·dps digits, and a
+    too-short cut without its remainder does not."""
+    from _frobenius_reference import direct_sum
+
+    from heundisk.frobenius.series import FrobeniusPoints, _cut_series
+
+    exp = _exp()
+    fc = exp.frob
+    p, q = Fraction(7, 10), Fraction(-3, 10)
+    with working_precision(PREC):
+        pb, qb = arb(7) / 10, arb(-3) / 10
+        pts = FrobeniusPoints(fc, pb, qb, PREC)
+        assert pts.b1.length() < fc.c.length() - 10  # the cut is real
+        T = fc.eta
+        for k in (1, 2, 3, 4):
+            t = T * k / 4 if k < 4 else T
+            tm = mpmath.mpf(float(t.mid()))
+            with working_precision(64):
+                t = arb(float(tm))  # exact binary
+            v, d = pts(t)
+            rv, rdt = direct_sum(Disk.euler_toy(), tm, 2 * DPS, p, q)
+            with mpmath.workdps(2 * DPS):
+                rd = (1 + tm * tm) / 2 * rdt
+            with working_precision(2 * PREC):
+                assert v.contains(arb_from_mpf(rv)) and d.contains(arb_from_mpf(rd))
+            assert v.rel_accuracy_bits() > PREC - 20
+        # teeth: a cut for 60 bits, its remainder dropped, misses the reference at t = T
+        tv1, _, _, _ = fc.tails()
+        short, tv_short, _ = _cut_series(fc.c.coeffs(), T, 60, tv1, tv1)
+        from flint import arb_poly
+
+        tm = mpmath.mpf(float(T.mid()))
+        t = arb(float(tm))
+        ref, _ = direct_sum(Disk.euler_toy(), tm, 2 * DPS, 1, 0)
+        with working_precision(2 * PREC):
+            r = arb_from_mpf(ref)
+        assert not (arb_poly(short)(t) + arb(0, tv1)).contains(r)
+        assert (arb_poly(short)(t) + arb(0, tv_short)).contains(r)

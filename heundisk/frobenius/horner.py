@@ -10,7 +10,7 @@ from flint import arb, arb_poly
 
 from ..balls import working_precision
 
-__all__ = ["TAPER_PREC", "TaperedPoly", "at_rational"]
+__all__ = ["TAPER_PREC", "TaperedPoly", "at_rational", "cut_index", "tail_sums"]
 
 
 class TaperedPoly:
@@ -65,6 +65,46 @@ def _power(x: arb, n: int) -> arb:
         if n:
             x = x * x
     return y
+
+
+def tail_sums(absc: list[arb], n: int, h: arb) -> tuple[arb, arb]:
+    """Upper bounds of Σ_{n<m<=N} |c_m| h^m and Σ_{n<m<=N} m |c_m| h^(m-1) (n >= -1).
+
+    `absc` are upper bounds of |c_m|; the sums are two polynomial evaluations, at 64 bits.
+    """
+    if n + 1 >= len(absc):
+        return arb(0), arb(0)
+    with working_precision(64):
+        T = arb_poly(absc[n + 1 :])  # Σ_j |c_{n+1+j}| h^j
+        Th, dTh = T(h), T.derivative()(h)
+        if n < 0:
+            return Th.abs_upper(), dTh.abs_upper()
+        hn = h**n
+        # d/dh [h^(n+1) T(h)] = (n+1) h^n T(h) + h^(n+1) T'(h)
+        return (hn * h * Th).abs_upper(), ((n + 1) * hn * Th + hn * h * dTh).abs_upper()
+
+
+def cut_index(absc: list[arb], h: arb, bits: int) -> int:
+    """The smallest n whose remainder over the computed terms is below 2^-bits of their size.
+
+    For the value and the derivative alike, on |x| <= h; the remainders fall with n, so a
+    bisection finds it.
+    """
+    size_v, size_d = tail_sums(absc, -1, h)
+    tol = arb(2) ** -bits
+
+    def ok(n: int) -> bool:
+        rv, rd = tail_sums(absc, n, h)
+        return bool(rv <= tol * size_v and rd <= tol * size_d)
+
+    lo, hi = 0, len(absc) - 1
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if ok(mid):
+            hi = mid
+        else:
+            lo = mid + 1
+    return hi
 
 
 #: Above this working precision the tapered Horner pays for its bookkeeping.

@@ -18,7 +18,7 @@ from flint import arb, arb_poly
 from ..balls import working_precision
 from ..errors import PrecisionLossError
 from . import bounds
-from .horner import TAPER_PREC, TaperedPoly
+from .horner import TAPER_PREC, TaperedPoly, cut_index, tail_sums
 from .recurrence import log_series, log_series_exact, regular_series, regular_series_exact
 
 __all__ = ["FrobeniusCentre", "FrobeniusPoints", "frobenius_centre"]
@@ -108,8 +108,13 @@ class FrobeniusPoints:
     def __init__(self, fc: FrobeniusCentre, p: arb, q: arb, prec: int):
         tv1, td1, tvD, tdD = fc.tails()
         T = fc.eta
-        c = arb_poly(fc.c.coeffs())
-        d = arb_poly(fc.d.coeffs())
+        cc, dc = fc.c.coeffs(), fc.d.coeffs()
+        if prec <= TAPER_PREC:
+            # as at the ordinary centres: the terms that the size of the series does not need
+            # are dropped, their computed sum (an upper bound) joins the proven tail
+            cc, tv1, td1 = _cut_series(cc, T, prec + 10, tv1, td1)
+            dc, tvD, tdD = _cut_series(dc, T, prec + 10, tvD, tdD)
+        c, d = arb_poly(cc), arb_poly(dc)
         t = arb_poly([0, 1])
         half = (1 + t * t) * (arb(1) / 2)
         with working_precision(64):
@@ -142,6 +147,17 @@ class FrobeniusPoints:
         val = w * self.b1(t) + qi2 * self.D(t)
         der = w * self.F(t) + qi2 * inv * self.H(t)
         return val, der
+
+
+def _cut_series(
+    coeffs: list[arb], h: arb, bits: int, tv: arb, td: arb
+) -> tuple[list[arb], arb, arb]:
+    """The coefficients up to :func:`~.horner.cut_index`, the tails raised by the remainder."""
+    absc = [abs(a).abs_upper() for a in coeffs]
+    n = cut_index(absc, h, bits)
+    rv, rd = tail_sums(absc, n, h)
+    with working_precision(64):
+        return coeffs[: n + 1], (tv + rv).abs_upper(), (td + rd).abs_upper()
 
 
 def _with_error(P: arb_poly, err: arb) -> arb_poly:

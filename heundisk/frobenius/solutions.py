@@ -18,9 +18,10 @@ from fractions import Fraction
 
 import mpmath
 from flint import arb
+from mpmath.libmp import dps_to_prec, from_man_exp, round_nearest
 
 from .._numbers import check_dps, parse_theta, to_fraction
-from ..balls import arb_from_fraction, arb_from_mpf, mpf_from_arb, theta_ball, working_precision
+from ..balls import arb_from_fraction, arb_from_mpf, theta_ball, working_precision
 from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
 from .continuation import Expansions, centres_for, expansions
@@ -186,10 +187,15 @@ def evaluate(
     >>> evaluate(disk, ["pi/2"], dps=20)[0][0] > 0
     True
     """
-    return [
-        (mpf_from_arb(v, dps), mpf_from_arb(dv, dps))
-        for v, dv in _certified(disk, thetas, p, q, dps)
-    ]
+    # balls.mpf_from_arb, with the precision and the constructor looked up once per table
+    bits = dps_to_prec(dps)
+    make = mpmath.mp.make_mpf
+
+    def rounded(a: arb) -> mpmath.mpf:
+        man, exp = a.mid().man_exp()
+        return make(from_man_exp(int(man), int(exp), bits, round_nearest))
+
+    return [(rounded(v), rounded(dv)) for v, dv in _certified(disk, thetas, p, q, dps)]
 
 
 def evaluate_enclosures(
@@ -206,6 +212,7 @@ def evaluate_enclosures(
 
     Examples
     --------
+    >>> from heundisk.balls import mpf_from_arb
     >>> (b, db), = evaluate_enclosures(Disk.thin(), ["pi/4"], dps=20)
     >>> rounded = evaluate(Disk.thin(), ["pi/4"], dps=20)[0][0]
     >>> b.rel_accuracy_bits() >= 73, mpf_from_arb(b, 20) == rounded
