@@ -68,10 +68,12 @@ def design(ratio: Fraction) -> tuple[Fraction, ...]:
 #: Ordinary expansion centres in t of the arbitrary-precision path; the last is t = 1 (θ = π/2).
 #: The build costs about (number of centres) × (terms per centre) recurrence steps, a point of a
 #: table about (terms per centre) multiplications: measured on 1000-point tables (benchmarks/),
-#: ratio 1/10 is best up to 700 bits, 1/14 up to about 1200 digits; above, where a call is
-#: typically a few points, fewer centres with longer series (1/8).
+#: up to 700 bits ratio 1/7 (8 centres; with the cheaper build and the cut series of b1 and b2
+#: the totals of 1/5 ... 1/10 lie within 10 % of each other, 1/7–1/8 lowest, and fewer centres
+#: make short tables and single points cheaper), 1/14 up to about 1200 digits; above, where a
+#: call is typically a few points, fewer centres with longer series (1/8).
 CENTRES: tuple[Fraction, ...] = design(Fraction(1, 5))
-CENTRES_LOW: tuple[Fraction, ...] = design(Fraction(1, 10))
+CENTRES_LOW: tuple[Fraction, ...] = design(Fraction(1, 7))
 CENTRES_MID: tuple[Fraction, ...] = design(Fraction(1, 14))
 CENTRES_HIGH: tuple[Fraction, ...] = design(Fraction(1, 8))
 _MID_PREC = 4000
