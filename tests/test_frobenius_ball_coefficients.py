@@ -141,3 +141,20 @@ def test_cut_frobenius_series_keep_their_enclosures():
             r = arb_from_mpf(ref)
         assert not (arb_poly(short)(t) + arb(0, tv1)).contains(r)
         assert (arb_poly(short)(t) + arb(0, tv_short)).contains(r)
+
+
+def test_cached_point_polynomials_belong_to_their_state():
+    """States evaluated in turn on one expansion reuse their own polynomials only: each result
+    equals the one of a fresh, uncached expansion (a key that ignored q would fail here)."""
+    toy = Disk.euler_toy()
+    exp = _exp()
+    ths = _thetas()
+    states = [(1, 0), (0, 1), (Fraction(7, 10), Fraction(-3, 10)), (1, 0), (Fraction(7, 10), 1)]
+    for p, q in states:
+        fresh = expansions.__wrapped__(toy.gamma, toy.delta, PREC, centres_for(PREC))
+        assert not fresh.kernels
+        for (v, d), (w, e) in zip(
+            evaluate_balls(exp, ths, p, q), evaluate_balls(fresh, ths, p, q), strict=True
+        ):
+            assert v.mid() == w.mid() and d.mid() == e.mid()
+    assert len({k[0] for k in exp.kernels}) >= 4

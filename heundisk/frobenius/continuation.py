@@ -25,7 +25,7 @@ import bisect
 import itertools
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import lru_cache
 
@@ -275,6 +275,9 @@ class Expansions:
     frob: FrobeniusCentre
     centres: list[OrdinaryCentre]
     cuts: list[float]
+    #: Per-point polynomials of p b1 + q b2 already formed, by (p, q) exactly and region
+    #: (:func:`~.solutions.evaluate_balls`): a state evaluated point by point forms them once.
+    kernels: dict = field(default_factory=dict, repr=False, compare=False)
 
     def locate(self, t: float) -> int:
         """Region index of t: 0 for the Frobenius series, j + 1 for centre j.

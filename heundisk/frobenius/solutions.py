@@ -13,8 +13,9 @@ precision, and after a cap :class:`~heundisk.errors.PrecisionLossError` is raise
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from fractions import Fraction
+from typing import Any
 
 import mpmath
 from flint import arb
@@ -73,26 +74,46 @@ def evaluate_balls(
     with working_precision(exp.prec):
         p, q = _to_arb(p), _to_arb(q)
         half = [_half_angle(th) for th in thetas]
-        frob: FrobeniusPoints | None = None
-        regions: dict[int, tuple[Callable[[arb], arb], Callable[[arb], arb], arb]] = {}
+        kernels = exp.kernels
+        if len(kernels) > _KERNELS_MAX:
+            kernels.clear()
+        key = _exact_key(p, q)
         out: list[tuple[arb, arb]] = []
         locate = exp.locate
         for h in half:
             t = h.tan()
             r = locate(float(t.mid()))
-            if r == 0:
-                if frob is None:
-                    frob = FrobeniusPoints(exp.frob, p, q, exp.prec)
-                out.append(frob(t))
-                continue
-            k = regions.get(r)
+            k: Any = kernels.get((key, r)) if key is not None else None
             if k is None:
-                oc = exp.centres[r - 1]
-                k = regions[r] = (*oc.point_polys(p, q), oc.t0b)
-            V, D, t0 = k
-            x = t - t0
-            out.append((V(x), D(x)))
+                if r == 0:
+                    k = FrobeniusPoints(exp.frob, p, q, exp.prec)
+                else:
+                    oc = exp.centres[r - 1]
+                    k = (*oc.point_polys(p, q), oc.t0b)
+                if key is not None:
+                    kernels[key, r] = k
+            if r == 0:
+                out.append(k(t))
+            else:
+                V, D, t0 = k
+                x = t - t0
+                out.append((V(x), D(x)))
         return out
+
+
+#: Bound on the cached per-point polynomials of one expansion (regions × states).
+_KERNELS_MAX = 512
+
+
+def _exact_key(p: arb, q: arb) -> tuple | None:
+    """(p, q) as an exact, hashable key: midpoints and radii (exact binary numbers).
+
+    None for a non-finite ball, which is then not cached.
+    """
+    try:
+        return tuple((x.mid().man_exp(), x.rad().man_exp()) for x in (p, q))
+    except ValueError:
+        return None
 
 
 def _half_angle(th: mpmath.mpf | arb) -> arb:
