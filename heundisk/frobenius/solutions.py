@@ -49,10 +49,12 @@ def _coefficient(value: object, name: str) -> Fraction | mpmath.mpf:
 
 
 def _to_arb(value: Fraction | mpmath.mpf | arb) -> arb:
-    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball; an arb
-    # is the caller's enclosure of the coefficient and is used as it is (its radius included)
+    # under the caller's working precision: a Fraction such as 7/10 becomes a tight ball; a ball
+    # (a coefficient computed in balls, e.g. from a state) is kept with its radius
     if isinstance(value, arb):
         return value
+    if isinstance(value, int):
+        return arb(value)
     if isinstance(value, mpmath.mpf):
         return arb_from_mpf(value)
     return arb_from_fraction(value)
@@ -124,6 +126,11 @@ def _half_angle(th: mpmath.mpf | arb) -> arb:
     if not man:
         return arb_from_mpf(th) / 2  # 0 (refused before) or a special value: as before
     return arb((-int(man) if sign else int(man), int(e) - 1))
+
+
+def working_prec(dps: int) -> int:
+    """The working precision in bits of the first attempt of :func:`evaluate` for `dps` digits."""
+    return (_bits(dps) + _GUARD_BITS + dps // 16 + 31) // 32 * 32
 
 
 def _parse_thetas(values: list[object], prec: int) -> list[mpmath.mpf]:
@@ -249,7 +256,7 @@ def _certified(
     check_dps(dps)
     gamma, delta = _resolve(disk)
     need = _bits(dps) + _CHECK_BITS
-    prec = (_bits(dps) + _GUARD_BITS + dps // 16 + 31) // 32 * 32
+    prec = working_prec(dps)
     raw = list(thetas)
     pb, qb = _coefficient(p, "p"), _coefficient(q, "q")
     results: list[tuple[arb, arb] | None] = [None] * len(raw)
