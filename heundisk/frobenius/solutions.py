@@ -119,13 +119,24 @@ def _exact_key(p: arb, q: arb) -> tuple | None:
 
 
 def _half_angle(th: mpmath.mpf | arb) -> arb:
-    """θ/2 as a ball: exact for an mpf θ (its exponent lowered by one), halved for an arb."""
+    """θ/2 as a ball: an mpf θ is the binary number it holds, an arb θ an enclosure.
+
+    The ball of half an mpf is rounded to the working precision once (the rounding inside its
+    radius); an arb is halved.
+    """
     if isinstance(th, arb):
         return th / 2
     sign, man, e, _bc = th._mpf_
     if not man:
         return arb_from_mpf(th) / 2  # 0 (refused before) or a special value: as before
-    return arb((-int(man) if sign else int(man), int(e) - 1))
+    p = _POW2.get(e)
+    if p is None:
+        p = _POW2[e] = arb(2) ** (int(e) - 1)  # exact
+    return arb(-int(man) if sign else int(man)) * p
+
+
+#: Exact powers of two 2^(e-1) by mpf exponent e (a table's tilts share a few exponents).
+_POW2: dict[int, arb] = {}
 
 
 def working_prec(dps: int) -> int:
