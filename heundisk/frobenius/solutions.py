@@ -77,7 +77,9 @@ def evaluate_balls(
         p, q = _to_arb(p), _to_arb(q)
         half = [_half_angle(th) for th in thetas]
         kernels = exp.kernels
-        if len(kernels) > _KERNELS_MAX:
+        # about as much memory at every precision: a kernel holds two polynomials of the
+        # precision's length, so fewer of them at high precision
+        if len(kernels) > max(8, _KERNELS_MAX * 256 // exp.prec):
             kernels.clear()
         key = _exact_key(p, q)
         out: list[tuple[arb, arb]] = []
@@ -103,7 +105,8 @@ def evaluate_balls(
         return out
 
 
-#: Bound on the cached per-point polynomials of one expansion (regions × states).
+#: Bound on the cached per-point polynomials of one expansion (regions × states) at 256 bits;
+#: scaled down in proportion above.
 _KERNELS_MAX = 512
 
 
