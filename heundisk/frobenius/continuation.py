@@ -25,7 +25,7 @@ import bisect
 import itertools
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from functools import lru_cache
 
@@ -35,8 +35,10 @@ from flint import arb, arb_poly, fmpq
 from ..balls import arb_from_fraction, working_precision
 from . import bounds
 from .horner import TAPER_PREC, TaperedPoly, at_rational
-from .recurrence import shifted_polynomials, taylor_basis_exact
-from .series import FrobeniusCentre, frobenius_centre
+from .horner import cut_index as _cut
+from .horner import tail_sums as _tail_sums
+from .recurrence import shifted_polynomials, taylor_basis_exact, taylor_basis_fixed
+from .series import FrobeniusCentre, _with_error, frobenius_centre
 
 __all__ = ["CENTRES", "Expansions", "design", "expansions", "region_bounds"]
 
@@ -66,10 +68,12 @@ def design(ratio: Fraction) -> tuple[Fraction, ...]:
 #: Ordinary expansion centres in t of the arbitrary-precision path; the last is t = 1 (θ = π/2).
 #: The build costs about (number of centres) × (terms per centre) recurrence steps, a point of a
 #: table about (terms per centre) multiplications: measured on 1000-point tables (benchmarks/),
-#: ratio 1/10 is best up to 700 bits, 1/14 up to about 1200 digits; above, where a call is
-#: typically a few points, fewer centres with longer series (1/8).
+#: up to 700 bits ratio 1/7 (8 centres; with the cheaper build and the cut series of b1 and b2
+#: the totals of 1/5 ... 1/10 lie within 10 % of each other, 1/7–1/8 lowest, and fewer centres
+#: make short tables and single points cheaper), 1/14 up to about 1200 digits; above, where a
+#: call is typically a few points, fewer centres with longer series (1/8).
 CENTRES: tuple[Fraction, ...] = design(Fraction(1, 5))
-CENTRES_LOW: tuple[Fraction, ...] = design(Fraction(1, 10))
+CENTRES_LOW: tuple[Fraction, ...] = design(Fraction(1, 7))
 CENTRES_MID: tuple[Fraction, ...] = design(Fraction(1, 14))
 CENTRES_HIGH: tuple[Fraction, ...] = design(Fraction(1, 8))
 _MID_PREC = 4000
@@ -150,9 +154,9 @@ class OrdinaryCentre:
             # drop the computed terms that the size of the terms does not need (b1, analytic
             # at t = 0, needs about half of them): their sum goes into the tails
             (c1, n1), (c2, n2) = self.cuts
-            n = n1 if q == 0 else n2 if p == 0 else max(n1, n2)
+            n = n1 if _is_zero(q) else n2 if _is_zero(p) else max(n1, n2)
             for w, c in ((p, c1), (q, c2)):
-                if w != 0:
+                if not _is_zero(w):
                     rv, rd = _tail_sums(c, n, self.h)
                     tv, td = (tv + abs(w) * rv).abs_upper(), (td + abs(w) * rd).abs_upper()
             P = arb_poly(P.coeffs()[: n + 1])
@@ -163,45 +167,45 @@ class OrdinaryCentre:
             return TaperedPoly(P, prec, eta), TaperedPoly(dP, prec, eta), tv, td
         return P, dP, tv, td
 
+    def point_polys(self, p: arb, q: arb) -> tuple[arb_poly | TaperedPoly, arb_poly | TaperedPoly]:
+        """Polynomials in x = t - t0 of b = p b1 + q b2 and of db/dθ, their tails included.
 
-def _tail_sums(absc: list[arb], n: int, h: arb) -> tuple[arb, arb]:
-    """Upper bounds of Σ_{n<m<=N} |c_m| h^m and Σ_{n<m<=N} m |c_m| h^(m-1) (n >= -1).
+        The same series and tails as :meth:`combined`; what a point of the region evaluates
+        (two polynomial calls and nothing else, see :func:`_point_polys`).
+        """
+        P, dP, tv, td = self.combined(p, q)
+        if isinstance(P, TaperedPoly) and isinstance(dP, TaperedPoly):
+            P, dP = P.poly, dP.poly
+        h = self.eta * self.t0b
+        return _point_polys(P, dP, tv, td, self.t0b, h)  # type: ignore[arg-type]
 
-    `absc` are upper bounds of |c_m|; the sums are two polynomial evaluations, at 64 bits.
+
+def _is_zero(w: arb) -> bool:
+    # exactly zero; a ball around 0 is not (arb's `w != 0` is False for it: "not certainly
+    # different"), and its part of the cut remainder must be counted
+    return bool(w.is_exact() and w.is_zero())
+
+
+def _point_polys(
+    P: arb_poly, dP: arb_poly, tv: arb, td: arb, t0: arb, h: arb
+) -> tuple[arb_poly | TaperedPoly, arb_poly | TaperedPoly]:
+    """The two polynomials a point of a region evaluates: b and db/dθ, tails included.
+
+    db/dθ = (1+t²)/2 · db/dt, and at t = t0 + x the factor is the polynomial
+    (1+t0²)/2 + t0 x + x²/2, multiplied into dP once here instead of at every point; the
+    derivative tail `td` is scaled by the factor's maximum on |x| <= h, (1+(t0+h)²)/2.
     """
-    if n + 1 >= len(absc):
-        return arb(0), arb(0)
+    half = arb(1) / 2
+    factor = arb_poly([(1 + t0 * t0) * half, t0, half])
     with working_precision(64):
-        T = arb_poly(absc[n + 1 :])  # Σ_j |c_{n+1+j}| h^j
-        Th, dTh = T(h), T.derivative()(h)
-        if n < 0:
-            return Th.abs_upper(), dTh.abs_upper()
-        hn = h**n
-        # d/dh [h^(n+1) T(h)] = (n+1) h^n T(h) + h^(n+1) T'(h)
-        return (hn * h * Th).abs_upper(), ((n + 1) * hn * Th + hn * h * dTh).abs_upper()
-
-
-def _cut(absc: list[arb], h: arb, bits: int) -> int:
-    """The smallest n whose remainder over the computed terms is below 2^-bits of their size.
-
-    For the value and the derivative alike, on |x| <= h; the remainders fall with n, so a
-    bisection finds it.
-    """
-    size_v, size_d = _tail_sums(absc, -1, h)
-    tol = arb(2) ** -bits
-
-    def ok(n: int) -> bool:
-        rv, rd = _tail_sums(absc, n, h)
-        return bool(rv <= tol * size_v and rd <= tol * size_d)
-
-    lo, hi = 0, len(absc) - 1
-    while lo < hi:
-        mid = (lo + hi) // 2
-        if ok(mid):
-            hi = mid
-        else:
-            lo = mid + 1
-    return hi
+        scale = ((1 + (t0 + h) ** 2) / 2).abs_upper()
+    V = _with_error(P, tv)
+    D = _with_error(factor * dP, (td * scale).abs_upper())
+    prec = flint.ctx.prec
+    if prec > TAPER_PREC:
+        eta = float((h / t0).abs_upper())
+        return TaperedPoly(V, prec, eta), TaperedPoly(D, prec, eta)
+    return V, D
 
 
 class _Evaluator:
@@ -227,6 +231,28 @@ class _Evaluator:
         return v + arb(0, tv), d + arb(0, td)
 
 
+def _unscaled(A: list[int], E: list[int], r: int, frac_bits: int) -> list[arb]:
+    """Balls of a_m = ã_m 2^(rm) from A_m ± E_m ≈ ã_m 2^frac_bits.
+
+    The midpoint A_m 2^(rm - frac_bits) is rounded to the working precision (the ball includes
+    the rounding); the radius E_m 2^(rm - frac_bits) is added as a float rounded up (normal
+    floats: rm - frac_bits > -800 for the precisions this serves, at most 700 bits).
+    """
+    out = []
+    scale = arb(2) ** -frac_bits  # exact
+    step = arb(2) ** r
+    up = math.inf
+    for m, (a, err) in enumerate(zip(A, E, strict=True)):
+        x = arb(a) * scale
+        if err:
+            x += arb(
+                0, math.nextafter(math.ldexp(math.nextafter(float(err), up), r * m - frac_bits), up)
+            )
+        out.append(x)
+        scale *= step
+    return out
+
+
 def _tapered(bits: int, eta: float) -> Callable[[int], int] | None:
     """Working precision of the m-th Taylor step at |x| <= eta t0, or None (full precision).
 
@@ -249,6 +275,9 @@ class Expansions:
     frob: FrobeniusCentre
     centres: list[OrdinaryCentre]
     cuts: list[float]
+    #: Per-point polynomials of p b1 + q b2 already formed, by (p, q) exactly and region
+    #: (:func:`~.solutions.evaluate_balls`): a state evaluated point by point forms them once.
+    kernels: dict = field(default_factory=dict, repr=False, compare=False)
 
     def locate(self, t: float) -> int:
         """Region index of t: 0 for the Frobenius series, j + 1 for centre j.
@@ -291,11 +320,24 @@ def _build(
             N = int(N * 1.25) + 8
         # exact P2, P1, P0 at the dyadic t0: the recurrence runs on integer coefficients
         polys = shifted_polynomials(*(fmpq(x.numerator, x.denominator) for x in (gamma, delta, t0)))
-        L1, L2 = taylor_basis_exact(
-            polys, [(one, zero), (zero, one)], N + 1, _tapered(bits, float(h / t0))
-        )
-        KL1 = bounds.majorant_constant(L1, t0b, s)
-        KL2 = bounds.majorant_constant(L2, t0b, s)
+        if prec <= TAPER_PREC:
+            # integers with proven error bounds (no ball operation per step), then balls
+            # scale ρ = 2^-r <= t0: the scaled coefficients are bounded, shifts replace powers
+            r = max(0, -math.floor(math.log2(t0)))
+            while Fraction(1, 2**r) > t0:
+                r += 1
+            frac = bits + 32
+            (A1, E1), (A2, E2) = taylor_basis_fixed(polys, r, N + 1, frac)
+            L1, L2 = _unscaled(A1, E1, r, frac), _unscaled(A2, E2, r, frac)
+            # the majorant's R^m = t0^m = ρ^m (t0/ρ)^m: the ratio's powers as exact integers
+            KL1 = bounds.majorant_constant_scaled(A1, E1, frac, s, t0 * 2**r)
+            KL2 = bounds.majorant_constant_scaled(A2, E2, frac, s, t0 * 2**r)
+        else:
+            L1, L2 = taylor_basis_exact(
+                polys, [(one, zero), (zero, one)], N + 1, _tapered(bits, float(h / t0))
+            )
+            KL1 = bounds.majorant_constant(L1, t0b, s)
+            KL2 = bounds.majorant_constant(L2, t0b, s)
         P1, P2 = arb_poly(L1), arb_poly(L2)
         # one evaluator per series for both boundaries of the region (|x| <= eta t0 at each)
         ev1, ev2 = _Evaluator(P1, float(eta.abs_upper())), _Evaluator(P2, float(eta.abs_upper()))

@@ -15,15 +15,18 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from fractions import Fraction
+from typing import Any
 
 import mpmath
 from flint import arb
+from mpmath.libmp import dps_to_prec, from_man_exp, round_nearest
 
 from .._numbers import check_dps, parse_theta, to_fraction
-from ..balls import arb_from_fraction, arb_from_mpf, mpf_from_arb, theta_ball, working_precision
+from ..balls import arb_from_fraction, arb_from_mpf, theta_ball, working_precision
 from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
 from .continuation import Expansions, centres_for, expansions
+from .series import FrobeniusPoints
 
 __all__ = ["evaluate", "evaluate_balls", "evaluate_enclosures", "log_solution", "regular_solution"]
 
@@ -66,32 +69,77 @@ def evaluate_balls(
     """Balls of b = p b1 + q b2 and db/dθ at each θ, at ``exp.prec``.
 
     An mpf θ is the exact binary number it holds; an arb θ is an enclosure of the tilt (from
-    :func:`~heundisk.balls.theta_ball`), whose radius is carried into the results.
+    :func:`~heundisk.balls.theta_ball`), whose radius is carried into the results. Likewise p
+    and q: a Fraction or an mpf is exact, an arb is an enclosure (e.g. the coefficients of a
+    physical state, themselves computed in balls) and every value it may take is covered.
     """
     with working_precision(exp.prec):
         p, q = _to_arb(p), _to_arb(q)
-        ts = [((th if isinstance(th, arb) else arb_from_mpf(th)) / 2).tan() for th in thetas]
-        regions = [exp.locate(float(t.mid())) for t in ts]
-        cache: dict[int, tuple] = {}
+        half = [_half_angle(th) for th in thetas]
+        kernels = exp.kernels
+        # about as much memory at every precision: a kernel holds two polynomials of the
+        # precision's length, so fewer of them at high precision
+        if len(kernels) > max(8, _KERNELS_MAX * 256 // exp.prec):
+            kernels.clear()
+        key = _exact_key(p, q)
         out: list[tuple[arb, arb]] = []
-        for t, r in zip(ts, regions, strict=True):
-            if r not in cache:
+        locate = exp.locate
+        for h in half:
+            t = h.tan()
+            r = locate(float(t.mid()))
+            k: Any = kernels.get((key, r)) if key is not None else None
+            if k is None:
                 if r == 0:
-                    tails = exp.frob.tails()
-                    cache[r] = (*tails, *exp.frob.error_balls(tails))
-                    frob = exp.frob.tapered()
+                    k = FrobeniusPoints(exp.frob, p, q, exp.prec)
                 else:
-                    P, dP, tv, td = exp.centres[r - 1].combined(p, q)
-                    cache[r] = (P, dP, arb(0, tv), arb(0, td))
+                    oc = exp.centres[r - 1]
+                    k = (*oc.point_polys(p, q), oc.t0b)
+                if key is not None:
+                    kernels[key, r] = k
             if r == 0:
-                val, der = frob.evaluate(t, p, q, cache[r])
+                out.append(k(t))
             else:
-                P, dP, ev, ed = cache[r]
-                x = t - exp.centres[r - 1].t0b
-                val = P(x) + ev
-                der = dP(x) + ed
-            out.append((val, der * (1 + t * t) / 2))
+                V, D, t0 = k
+                x = t - t0
+                out.append((V(x), D(x)))
         return out
+
+
+#: Bound on the cached per-point polynomials of one expansion (regions × states) at 256 bits;
+#: scaled down in proportion above.
+_KERNELS_MAX = 512
+
+
+def _exact_key(p: arb, q: arb) -> tuple | None:
+    """(p, q) as an exact, hashable key: midpoints and radii (exact binary numbers).
+
+    None for a non-finite ball, which is then not cached.
+    """
+    try:
+        return tuple((x.mid().man_exp(), x.rad().man_exp()) for x in (p, q))
+    except ValueError:
+        return None
+
+
+def _half_angle(th: mpmath.mpf | arb) -> arb:
+    """θ/2 as a ball: an mpf θ is the binary number it holds, an arb θ an enclosure.
+
+    The ball of half an mpf is rounded to the working precision once (the rounding inside its
+    radius); an arb is halved.
+    """
+    if isinstance(th, arb):
+        return th / 2
+    sign, man, e, _bc = th._mpf_
+    if not man:
+        return arb_from_mpf(th) / 2  # 0 (refused before) or a special value: as before
+    p = _POW2.get(e)
+    if p is None:
+        p = _POW2[e] = arb(2) ** (int(e) - 1)  # exact
+    return arb(-int(man) if sign else int(man)) * p
+
+
+#: Exact powers of two 2^(e-1) by mpf exponent e (a table's tilts share a few exponents).
+_POW2: dict[int, arb] = {}
 
 
 def working_prec(dps: int) -> int:
@@ -181,10 +229,15 @@ def evaluate(
     >>> evaluate(disk, ["pi/2"], dps=20)[0][0] > 0
     True
     """
-    return [
-        (mpf_from_arb(v, dps), mpf_from_arb(dv, dps))
-        for v, dv in _certified(disk, thetas, p, q, dps)
-    ]
+    # balls.mpf_from_arb, with the precision and the constructor looked up once per table
+    bits = dps_to_prec(dps)
+    make = mpmath.mp.make_mpf
+
+    def rounded(a: arb) -> mpmath.mpf:
+        man, exp = a.mid().man_exp()
+        return make(from_man_exp(int(man), int(exp), bits, round_nearest))
+
+    return [(rounded(v), rounded(dv)) for v, dv in _certified(disk, thetas, p, q, dps)]
 
 
 def evaluate_enclosures(
@@ -201,6 +254,7 @@ def evaluate_enclosures(
 
     Examples
     --------
+    >>> from heundisk.balls import mpf_from_arb
     >>> (b, db), = evaluate_enclosures(Disk.thin(), ["pi/4"], dps=20)
     >>> rounded = evaluate(Disk.thin(), ["pi/4"], dps=20)[0][0]
     >>> b.rel_accuracy_bits() >= 73, mpf_from_arb(b, 20) == rounded
