@@ -64,15 +64,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from functools import cached_property
 from fractions import Fraction
 
 import mpmath
 
 from .._numbers import check_dps, parse_theta
-from ..errors import ParameterError
+from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
 from . import forms
-from ._precision import GUARD, agree, stable
+from ._precision import GUARD, stable
 from .exponents import exponents
 from .solutions import _complex_at
 
@@ -114,11 +115,33 @@ class _Closed:
             self.al = ex.a1 + ex.b1
             self.be = ex.a2 + ex.b1
             self.P = forms.Exponents(self.al, self.be, self.b1)
-            self.lam, self.mu = forms.log_constants(self.P, forms.MPMATH)
-            self.mol = self.mu / self.lam
-            al, be = self.al, self.be
-            self.g1 = -16 * self.lam
-            self.g2 = mpmath.gamma(al + be - 2) * mpmath.rgamma(al - 2) * mpmath.rgamma(be - 2)
+
+    # The constants of b2 (Γ and ψ at the working precision, the larger part of the cost at
+    # 3000 digits) are computed on first use: b1 alone does not need them.
+    @cached_property
+    def _log_constants(self) -> tuple[mpmath.mpc, mpmath.mpc]:
+        with mpmath.workdps(self.wp):
+            return forms.log_constants(self.P, forms.MPMATH)
+
+    @property
+    def lam(self) -> mpmath.mpc:
+        return self._log_constants[0]
+
+    @property
+    def mu(self) -> mpmath.mpc:
+        return self._log_constants[1]
+
+    @cached_property
+    def g2(self) -> mpmath.mpc:
+        """G2 = Γ(α+β−2)/(Γ(α−2)Γ(β−2)) of the log term (module docstring)."""
+        al, be = self.al, self.be
+        with mpmath.workdps(self.wp):
+            return mpmath.gamma(al + be - 2) * mpmath.rgamma(al - 2) * mpmath.rgamma(be - 2)
+
+    @cached_property
+    def mol(self) -> mpmath.mpc:
+        with mpmath.workdps(self.wp):
+            return self.mu / self.lam
 
     def regular(self, theta: mpmath.mpf) -> tuple[mpmath.mpc, mpmath.mpc]:
         with mpmath.workdps(self.wp):
@@ -346,7 +369,15 @@ def frobenius_via_basis(
 def evaluate(
     disk: Disk, thetas: Iterable[object], p: object = 1, q: object = 0, *, dps: int = 30
 ) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
-    r"""p·b1 + q·b2 and its θ-derivative at many θ, sharing the constants (exponents, λ, μ).
+    r"""p·b1 + q·b2 and its θ-derivative at many θ, by mpmath's hyp2f1, checked by flint.
+
+    Every value is computed twice, independently: by mpmath's ``hyp2f1`` at dps + 15 working
+    digits (for b1 alone region by region, :mod:`.checked`; with b2 the closed forms of
+    :mod:`.forms`), and by python-flint's ``acb.hypgeom_2f1`` in balls that contain the exact
+    value. The mpmath value is returned, rounded to `dps` digits, only if it lies within
+    10^−(dps+1) (relative) of every point of the flint ball: the guarantee is "checked". Where
+    it does not, both are recomputed with more digits (mpmath with 30, 60, 120, 240 guard digits,
+    flint with as many more bits); then PrecisionLossError.
 
     Parameters
     ----------
@@ -365,7 +396,7 @@ def evaluate(
     Raises
     ------
     PrecisionLossError
-        If a point cannot be certified (e.g. b vanishes there to within 10^-dps).
+        If a point cannot be checked (e.g. b vanishes there to within 10^-dps).
 
     Examples
     --------
@@ -378,34 +409,106 @@ def evaluate(
     check_dps(dps)
     pq = to_fraction(p, "p"), to_fraction(q, "q")
     thetas = list(thetas)
-    lo, hi = _Closed(disk, dps + GUARD), _Closed(disk, dps + 2 * GUARD)
+    wp = dps + GUARD
+    points = [parse_theta(t, wp) for t in thetas]
+    main = _main_values(disk, points, pq, wp)
+    balls = _check_balls(disk, thetas, pq, _bits(dps, GUARD))
+    out: list[tuple[mpmath.mpf, mpmath.mpf]] = []
+    for i, theta in enumerate(thetas):
+        m, ball = main[i], balls[i]
+        g = 2 * GUARD
+        for _ in range(_RETRIES):
+            if _within(m, ball, dps):
+                break
+            m = _main_values(disk, [parse_theta(theta, dps + g)], pq, dps + g, general=True)[0]
+            ball = _check_balls(disk, [theta], pq, _bits(dps, g))[0]
+            g *= 2
+        else:
+            if not _within(m, ball, dps):
+                raise PrecisionLossError(
+                    f"p*b1 + q*b2 at theta={theta!r}: mpmath's hyp2f1 (up to {dps + g // 2} "
+                    f"digits) and flint's acb_hypgeom_2f1 do not agree to {dps} digits"
+                )
+        with mpmath.workdps(dps):
+            out.append((+m[0], +m[1]))
+    return out
 
-    def at(closed: _Closed, theta: object) -> tuple[mpmath.mpf, mpmath.mpf]:
-        wp = closed.wp
-        th = parse_theta(theta, wp)
+
+_RETRIES = 4
+
+
+def _bits(dps: int, guard: int) -> int:
+    """flint's working precision for `dps` digits with `guard` guard digits.
+
+    10 guard digits fewer than mpmath (the ball needs only dps + 1 digits, and its radius says
+    whether it has them), and dps/8 more: the radius of acb_hypgeom_2f1 grows with the number of
+    terms summed (measured: 3 digits of 60, 27 of 510 at θ = 1.2).
+    """
+    return int((dps + max(guard - 10, 5) + dps // 8) * 3.33) + 16
+
+
+def _within(m: tuple, ball: tuple, dps: int) -> bool:
+    """True if each mpmath value is within 10^-(dps+1)·|value| of every point of its ball.
+
+    An exact 0 from mpmath passes if its ball contains 0 (the caller treats an exact 0 as a
+    value it could not resolve, and asks again with more digits).
+    """
+    import flint
+
+    from ..balls import arb_from_mpf
+
+    tol = flint.arb(10) ** (-dps - 1)
+    for u, z in zip(m, ball, strict=True):
+        if not (mpmath.isfinite(u) and z.is_finite()):
+            return False
+        mu = arb_from_mpf(u)
+        if u == 0:
+            if not z.contains(0):
+                return False
+            continue
+        if not abs(mu - z).upper() <= (abs(mu) * tol).lower():
+            return False
+    return True
+
+
+def _main_values(disk: Disk, points: list, pq: tuple, wp: int, general: bool = False) -> list:
+    """mpmath's values of p·b1 + q·b2 and d/dθ at exact tilts, at `wp` working digits."""
+    from .checked import regular_values
+
+    with mpmath.workdps(wp):
+        P = mpmath.mpf(pq[0].numerator) / pq[0].denominator
+        Q = mpmath.mpf(pq[1].numerator) / pq[1].denominator
+    if not Q and not general:
         with mpmath.workdps(wp):
-            P = mpmath.mpf(pq[0].numerator) / pq[0].denominator
-            Q = mpmath.mpf(pq[1].numerator) / pq[1].denominator
+            return [(P * b, P * db) for b, db in regular_values(disk, points, wp)]
+    closed = _Closed(disk, wp)
+    out = []
+    for th in points:
         r = closed.regular(th)
-        if Q:
-            lg = closed.log(th, r)
+        lg = closed.log(th, r) if Q else None
         with mpmath.workdps(wp):
             val, der = P * mpmath.re(r[0]), P * mpmath.re(r[1])
-            if Q:
+            if lg is not None:
                 val, der = val + Q * mpmath.re(lg[0]), der + Q * mpmath.re(lg[1])
-            return val, der
+        out.append((val, der))
+    return out
 
+
+def _check_balls(disk: Disk, thetas: list, pq: tuple, bits: int) -> list:
+    """flint's balls of p·b1 + q·b2 and d/dθ (acb_hypgeom_2f1; rigorous enclosures)."""
+    from ..balls import arb_from_fraction, working_precision
+    from .checked import regular_balls
+    from .flint_backend import solution_ball
+
+    with working_precision(bits):
+        P, Q = arb_from_fraction(pq[0]), arb_from_fraction(pq[1])
+    if pq[1] == 0:
+        with working_precision(bits):
+            return [(P * b, P * db) for b, db in regular_balls(disk, thetas, bits)]
     out = []
     for theta in thetas:
-        a, b = at(lo, theta), at(hi, theta)
-        if agree(a, b, dps):
-            with mpmath.workdps(dps):
-                out.append((+b[0], +b[1]))
-            continue
-
-        def compute(wp: int, theta: object = theta) -> tuple[mpmath.mpf, mpmath.mpf]:
-            return at(_Closed(disk, wp), theta)
-
-        v = stable(compute, dps, 2 * GUARD, "p*b1 + q*b2")
-        out.append((v[0], v[1]))
+        b, db = solution_ball(disk, theta, bits=bits, which="regular")
+        c, dc = solution_ball(disk, theta, bits=bits, which="log")
+        with working_precision(bits):
+            out.append((P * b.real + Q * c.real, P * db.real + Q * dc.real))
     return out

@@ -68,23 +68,40 @@ def solution_ball(
     with working_precision(bits):
         th = theta_ball(theta)
         a1, a2, b1 = _exponents(disk)
-        sn, cs = th.sin(), th.cos()
         if which == "basis":
-            A, C = a1 + b1, 1 + a1 - a2
-            B = A - 2
-            z = flint.acb(flint.arb(1) / 2, cs / sn / 2)
-            dz = flint.acb(0, -1 / (2 * sn**2))
-            logz = z.log()
-            pa = (2 * (a1 * logz).real).exp()
+            A, B, C = basis_parameters(a1, a2, b1)
+            z, dz = line_point(th)
             F = z.hypgeom_2f1(A, B, C, ab=True)
             dF = A * B / C * z.hypgeom_2f1(A + 1, B + 1, C + 1, ab=True)
-            val = pa * F
-            return val, pa * ((a1 / z - b1 / (1 - z)) * F + dF) * dz
+            return basis_from_2f1(a1, b1, z, dz, F, dF)
         # b1 and b2: the connection formulas of :mod:`.forms`, the same data mpmath evaluates
         P = forms.Exponents(a1 + b1, a2 + b1, b1)
         top = float(th.upper())
         terms = forms.regular_terms(top) if which == "regular" else forms.log_terms(top)
         return forms.evaluate_flint(terms, P, th)
+
+
+def basis_parameters(a1: flint.acb, a2: flint.acb, b1: flint.acb) -> tuple:
+    """(A, B, C) of 2F1(A, B; C; z) in y_a = z^{a1}(1−z)^{b1} 2F1(A, B; C; z) (B = A − 2)."""
+    A = a1 + b1
+    return A, A - 2, 1 + a1 - a2
+
+
+def line_point(th: flint.arb) -> tuple[flint.acb, flint.acb]:
+    """z = (1 + i cot θ)/2 and dz/dθ = −i/(2 sin²θ) in balls."""
+    sn, cs = th.sin(), th.cos()
+    return flint.acb(flint.arb(1) / 2, cs / sn / 2), flint.acb(0, -1 / (2 * sn**2))
+
+
+def basis_from_2f1(
+    a1: flint.acb, b1: flint.acb, z: flint.acb, dz: flint.acb, F: flint.acb, dF: flint.acb
+) -> tuple[flint.acb, flint.acb]:
+    """y_a = z^{a1}(1−z)^{b1} F and dy_a/dθ, from F = 2F1(A, B; C; z) and dF/dz.
+
+    On Re z = 1/2 with b1 = conj(a1) the prefactor is |z^{a1}|² = exp(2 Re(a1 log z)), real.
+    """
+    pa = (2 * (a1 * z.log()).real).exp()
+    return pa * F, pa * ((a1 / z - b1 / (1 - z)) * F + dF) * dz
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ import mpmath
 from .._numbers import check_dps, parse_theta
 from ..parameters import Disk
 from ._precision import GUARD, stable
-from .exponents import exponents
+from .exponents import Exponents, exponents
 
 __all__ = ["complex_solutions", "line_point", "real_basis", "wronskian"]
 
@@ -47,10 +47,14 @@ def line_point(theta: mpmath.mpf) -> tuple[mpmath.mpc, mpmath.mpc]:
 
 
 def _complex_at(
-    disk: Disk, theta: mpmath.mpf, wp: int, second: bool = True
+    disk: Disk, theta: mpmath.mpf, wp: int, second: bool = True, ex: Exponents | None = None
 ) -> tuple[mpmath.mpc, ...]:
-    """(y_a, dy_a/dθ[, y_c, dy_c/dθ]) at working precision `wp` (no rounding check)."""
-    ex = exponents(disk, wp)
+    """(y_a, dy_a/dθ[, y_c, dy_c/dθ]) at working precision `wp` (no rounding check).
+
+    `ex` are the exponents at `wp` digits, if the caller has them (many tilts).
+    """
+    if ex is None:
+        ex = exponents(disk, wp)
     with mpmath.workdps(wp):
         a1, a2, b1 = ex.a1, ex.a2, ex.b1
         A, B, C = a1 + b1, a1 + b1 - 2, 1 + a1 - a2
