@@ -5,12 +5,14 @@ line |1 − x| = 1 and z = 1/x, so every Kummer variable has modulus |x|, 1 or 1
 
 * ``near``, |x| ≤ 3/4 (θ ≤ 0.384): b1 = e^{2 i b1 θ} 2F1(α, β; 3; x) by its direct series (the
   form ``REGULAR_NEAR`` of :mod:`.forms`);
-* ``far``, |x| ≥ 4/3 (θ ≥ 0.730), when there are four such tilts or more (else the x-form of
-  ``near``, which hyp2f1 and acb_hypgeom_2f1 continue by their 1/x transformation): b1 = M11 y1 + M12 y2, the real basis y1 + i y2 =
+* ``far``, |x| ≥ 4/3 (θ ≥ 0.730): b1 = M11 y1 + M12 y2, the real basis y1 + i y2 =
   z^{a1}(1−z)^{b1} 2F1(A, B; C; z) of :mod:`.solutions` at |z| = 1/|x| ≤ 3/4 (one direct series
   for both basis functions), with the connection row (M11, M12) of
   :func:`~heundisk.hypergeometric.connection.connection_matrix`, computed once at θ = π/2 from
-  the closed form there;
+  the closed form there. With fewer than four far tilts the row is not worth its cost (at 3000
+  digits it is most of the cost of one tilt): they take the x-form of ``near``, which hyp2f1
+  continues to |x| > 1 by its own 1/x transformation (flint takes the form in ζ of
+  :func:`.forms.regular_terms` from θ = 1 on, where a ball of x would touch the cut at x = 2);
 * ``band`` in between, around θ = π/6 where every Kummer variable has modulus ≈ 1 (x = e^{−iπ/3}
   at θ = π/6): there mpmath's ``hyp2f1`` falls back to Gosper's recurrence, 10–30 times the
   cost of a direct series. mpmath evaluates 2F1(α, β; 3; x) and its derivative by ``hyp2f1`` at
@@ -210,7 +212,8 @@ def regular_values(
     ...     th = [mpmath.mpf("0.2"), mpmath.mpf("0.5"), mpmath.mpf("1.2")]
     >>> got = regular_values(Disk.thin(), th, 30)
     >>> from heundisk.hypergeometric import regular_solution
-    >>> all(abs(g[0] - regular_solution(Disk.thin(), t, dps=25)[0]) < 1e-24 for g, t in zip(got, th))
+    >>> ref = [regular_solution(Disk.thin(), t, dps=25)[0] for t in th]
+    >>> all(abs(g[0] - r) < 1e-24 for g, r in zip(got, ref))
     True
     """
     mp = _Mp(disk, wp)
@@ -321,7 +324,9 @@ def regular_balls(
     --------
     >>> b, db = regular_balls(Disk.thin(), ["pi/6"], 200)[0]
     >>> from heundisk.hypergeometric import regular_solution
-    >>> b.contains(flint.arb(str(regular_solution(Disk.thin(), "pi/6", dps=40)[0])))
+    >>> ref = mpmath.nstr(regular_solution(Disk.thin(), "pi/6", dps=40)[0], 40)
+    >>> with working_precision(200):
+    ...     b.rad() < 1e-50 and abs(b - flint.arb(ref)) < 1e-38
     True
     """
     from .flint_backend import (
@@ -348,7 +353,9 @@ def regular_balls(
                 dF = A * B / C * z.hypgeom_2f1(A + 1, B + 1, C + 1, ab=True)
                 out[i] = _on_row(disk, bits, *basis_from_2f1(a1, b1, z, dz, F, dF))
             elif where == "near":
-                val, der = forms.evaluate_flint(forms.REGULAR_NEAR, P, th)
+                # a far tilt taken as near: the ball of x = 2 at π/2 would touch the cut, so
+                # from θ = 1 on the form of b1 in ζ (forms.regular_terms)
+                val, der = forms.evaluate_flint(forms.regular_terms(float(th.upper())), P, th)
                 out[i] = (val.real, der.real)
             else:
                 groups.setdefault(_centre_of(float(th.mid())), []).append((i, th))
@@ -362,7 +369,8 @@ def regular_balls(
                 # (λ^n, λ ≈ 2.4/R), not like the coefficients: the recurrence runs with half
                 # as many bits again
                 with working_precision(3 * bits // 2 + 20):
-                    taylor = taylor_balls(*basis_parameters(*_exponents(disk)), z0, reach, ab=True)
+                    A2, B2, C2 = basis_parameters(*_exponents(disk))
+                    taylor = taylor_balls(A2, B2, C2, z0, reach, ab=True)
             for (i, th), (z, dz) in zip(members, zs, strict=True):
                 if taylor is None:
                     ya, dya = solution_ball(disk, th, bits=bits, which="basis")

@@ -64,8 +64,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
-from functools import cached_property
 from fractions import Fraction
+from functools import cached_property
 
 import mpmath
 
