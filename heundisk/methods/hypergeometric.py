@@ -1,7 +1,9 @@
 """The hypergeometric method: Gauss 2F1 through the Riemann form (23), connected to b1, b2.
 
-A thin adapter over :func:`heundisk.hypergeometric.evaluate`, which computes every value at two
-working precisions and returns it when they agree: its guarantee is ``"checked"``.
+A thin adapter over :func:`heundisk.hypergeometric.evaluate`, which computes every value with
+mpmath's ``hyp2f1`` and again, independently, with python-flint's ``acb_hypgeom_2f1`` in balls,
+and returns the mpmath value only where it lies within 10^−(dps+1) of the flint ball: its
+guarantee is ``"checked"`` (two independent evaluations agree).
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ class HypergeometricMethod(Method):
 
     name = "hypergeometric"
     guarantee = "checked"
-    backend = "heundisk.hypergeometric (mpmath hyp2f1 at two precisions)"
+    backend = "heundisk.hypergeometric (mpmath hyp2f1, checked by flint acb_hypgeom_2f1)"
 
     partial_basis = True
 
