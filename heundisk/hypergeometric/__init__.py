@@ -2,7 +2,8 @@
 
 Modules: :mod:`.exponents` (Riemann scheme, continuous branch), :mod:`.solutions` (2F1 solutions
 on the line Re z = 1/2, real basis), :mod:`.connection` (Frobenius b1, b2 in closed form),
-:mod:`.flint_backend` (the same in rigorous Arb balls).
+:mod:`.flint_backend` (the same in rigorous Arb balls), :mod:`.checked` (b1 at many tilts by
+mpmath's hyp2f1 region by region, and the flint balls that check it).
 
 Checked against the printed text (re-derived with sympy in ``tests/test_hypergeometric_exponents``):
 (22) is right as printed (sign and factor 4 of the b-coefficient included); (23) is (22) times

@@ -52,9 +52,12 @@ Two identities of this matching are checked by the tests: the log coefficient
 
 Precision
 ---------
-The closed forms above do not cancel as θ → 0 (b1 → 1 directly; Y ~ λ t⁻², μ b1 = O(1)). They are
-evaluated at dps + 15 and dps + 30 digits and must agree (else the guard is doubled, then
-PrecisionLossError). The alternative route through the real basis y1, y2 of
+The closed forms above do not cancel as θ → 0 (b1 → 1 directly; Y ~ λ t⁻², μ b1 = O(1)). The
+single-tilt functions (:func:`regular_solution`, :func:`log_solution`) evaluate them at dps + 15
+and dps + 30 digits, which must agree (else the guard is doubled, then PrecisionLossError).
+:func:`evaluate`, the hypergeometric method's engine, evaluates with mpmath once (dps + 15 digits;
+b1 region by region, :mod:`.checked`) and checks every value against an independent enclosure by
+python-flint's ``acb_hypgeom_2f1`` (:mod:`.flint_backend`, :mod:`.checked`). The alternative route through the real basis y1, y2 of
 :mod:`~heundisk.hypergeometric.solutions` (:func:`frobenius_via_basis`) does cancel: y1, y2 grow
 like (2θ)⁻² |P| with |connection coefficients| ~ 1, so b1 = p1 y1 + p2 y2 ~ 1 loses about
 2·log10(1/θ) + 1 digits; that route adds ``ceil(2 log10(1/θ)) + 2`` guard digits to the usual 15.
