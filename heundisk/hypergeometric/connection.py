@@ -57,7 +57,9 @@ single-tilt functions (:func:`regular_solution`, :func:`log_solution`) evaluate 
 and dps + 30 digits, which must agree (else the guard is doubled, then PrecisionLossError).
 :func:`evaluate`, the hypergeometric method's engine, evaluates with mpmath once (dps + 15 digits;
 b1 region by region, :mod:`.checked`) and checks every value against an independent enclosure by
-python-flint's ``acb_hypgeom_2f1`` (:mod:`.flint_backend`, :mod:`.checked`). The alternative route through the real basis y1, y2 of
+python-flint's ``acb_hypgeom_2f1`` (:mod:`.flint_backend`, :mod:`.checked`).
+
+The alternative route through the real basis y1, y2 of
 :mod:`~heundisk.hypergeometric.solutions` (:func:`frobenius_via_basis`) does cancel: y1, y2 grow
 like (2θ)⁻² |P| with |connection coefficients| ~ 1, so b1 = p1 y1 + p2 y2 ~ 1 loses about
 2·log10(1/θ) + 1 digits; that route adds ``ceil(2 log10(1/θ)) + 2`` guard digits to the usual 15.
