@@ -136,3 +136,20 @@ def test_regions_cover_the_range_as_documented():
     assert math.isclose(2 * math.sin(TN), 0.75) and math.isclose(2 * math.sin(TF), 4 / 3)
     assert checked.region(1.2, few_far=True) == "near"
     assert [checked._centre_of(t) for t in (TN, TF)] == [0, checked._CENTRES - 1]
+
+
+def test_at_300_digits_the_first_evaluation_passes_its_check(monkeypatch):
+    # flint's guard grows with the digits (its radius grows with the terms summed): no tilt of
+    # any region needs the slow general retry, and the values match heun's proven balls
+    disk = Disk.euler_toy()
+    ths = _tilts([0.1, 0.5, 0.55, 0.6, 0.9, 1.0, 1.1, 1.3], 320)
+    calls = []
+    general = connection._main_values
+    monkeypatch.setattr(
+        connection,
+        "_main_values",
+        lambda *a, **k: calls.append(k.get("general")) or general(*a, **k),
+    )
+    got = evaluate(disk, ths, dps=300)
+    assert calls == [None]
+    assert _worst(got, _heun(disk, ths, 305)) < mpmath.mpf(10) ** -299
