@@ -87,6 +87,18 @@ def test_taylor_balls_contain_the_direct_2f1():
         assert not short(w).overlaps(direct)
 
 
+def _count_main_values(monkeypatch):
+    """The `general` flag of every mpmath evaluation (True: the retry through the closed forms)."""
+    calls = []
+    general = connection._main_values
+    monkeypatch.setattr(
+        connection,
+        "_main_values",
+        lambda *a, **k: calls.append(k.get("general")) or general(*a, **k),
+    )
+    return calls
+
+
 def _shifted(balls, rel):
     return [(b * (1 + rel), d * (1 + rel)) for b, d in balls]
 
@@ -115,13 +127,7 @@ def test_a_wrong_mpmath_value_is_caught_and_recomputed(monkeypatch):
         return [(b * (1 + mpmath.mpf("1e-25")), db) for b, db in original(*args)]
 
     monkeypatch.setattr(checked, "regular_values", wrong)
-    calls = []
-    general = connection._main_values
-    monkeypatch.setattr(
-        connection,
-        "_main_values",
-        lambda *a, **k: calls.append(k.get("general")) or general(*a, **k),
-    )
+    calls = _count_main_values(monkeypatch)
     assert evaluate(disk, ths, dps=30) == good
     assert calls.count(True) == len(ths)
 
@@ -143,13 +149,7 @@ def test_at_300_digits_the_first_evaluation_passes_its_check(monkeypatch):
     # any region needs the slow general retry, and the values match heun's proven balls
     disk = Disk.euler_toy()
     ths = _tilts([0.1, 0.5, 0.55, 0.6, 0.9, 1.0, 1.1, 1.3], 320)
-    calls = []
-    general = connection._main_values
-    monkeypatch.setattr(
-        connection,
-        "_main_values",
-        lambda *a, **k: calls.append(k.get("general")) or general(*a, **k),
-    )
+    calls = _count_main_values(monkeypatch)
     got = evaluate(disk, ths, dps=300)
     assert calls == [None]
     assert _worst(got, _heun(disk, ths, 305)) < mpmath.mpf(10) ** -299
