@@ -9,8 +9,9 @@ the real line are the zeros of sin θ (the determinant of (17)–(18) is :math:`
 Two integrators, both independent of the 2F1 forms and of the analytic continuation of (24):
 
 * arbitrary precision — :func:`evaluate`, a Taylor method in ball arithmetic
-  (:mod:`heundisk.taylor`) with a **proven** bound on the truncation error (a Cauchy majorant of
-  the system's coefficients, see :mod:`heundisk.taylor`), so every returned digit is proven
+  (:mod:`heundisk.taylor`) with a **proven** bound on the truncation error (a majorant of the
+  system's coefficients from their partial fractions, see :mod:`heundisk.taylor`), read off
+  the nearest expansion centre at every tilt (dense output), so every returned digit is proven
   (guarantee :data:`GUARANTEE`). It integrates the system in the variable t = tan(θ/2), in
   which :math:`M\,d\theta/dt = 2M/(1+t^2)` is rational with poles only at t = 0, ±i
   (:func:`rational_system` builds it exactly from the generated right-hand side);
@@ -51,11 +52,13 @@ __all__ = [
     "THETA_MIN",
     "Motion",
     "SeedPoint",
+    "enclose",
     "evaluate",
     "evaluate_float64",
     "integrate_motion",
     "rational_system",
     "seed",
+    "seed_point",
 ]
 
 GUARANTEE = "proven"
@@ -150,6 +153,19 @@ class _HalfAngle:
         return (1 - self.t * self.t) / (1 + self.t * self.t)
 
 
+class _Angle:
+    """A tilt ball whose sine and cosine are computed once (the generated functions call both)."""
+
+    def __init__(self, theta):
+        self._sc = theta.sin_cos()
+
+    def sin(self):
+        return self._sc[0]
+
+    def cos(self):
+        return self._sc[1]
+
+
 @lru_cache(maxsize=32)
 def rational_system(alpha: Fraction, beta: Fraction, e: Fraction):
     r"""The system (17)–(18) in t = tan(θ/2): d(b, v0)/dt = (P(t)/Q(t)) (b, v0), exactly.
@@ -240,6 +256,140 @@ def _check_low(value: object, name: str) -> mpmath.mpf:
         return th
 
 
+def _lowest(thetas: Sequence[object]) -> mpmath.mpf:
+    """The smallest tilt at 20 digits, every tilt validated (refused below THETA_MIN).
+
+    Exact binary tilts (mpf, as the front end passes them) are checked through the smallest and
+    the largest alone: the domain is an interval. Any failure is reported as the tilt-by-tilt
+    check reports it (the first offending tilt). A ball (flint.arb) counts by its lower end.
+    """
+    import flint
+
+    from .balls import arb_to_mpf
+
+    if any(isinstance(t, flint.arb) for t in thetas):
+        # tilt balls (from a front end that has validated them): their lower ends
+        with mpmath.workdps(20):
+            thetas = [
+                arb_to_mpf(flint.arb(t.lower())) if isinstance(t, flint.arb) else t for t in thetas
+            ]
+    exact = [t for t in thetas if isinstance(t, mpmath.mpf) and mpmath.isfinite(t)]
+    if len(exact) == len(thetas):
+        with mpmath.workdps(20):
+            lo, hi = min(exact), max(exact)
+            try:
+                _check_low(hi, "theta")
+                return _check_low(lo, "theta")
+            except ParameterError:
+                pass
+    return min(_check_low(t, "theta") for t in thetas)
+
+
+def _tilt_balls(thetas: Sequence[object]) -> list:
+    """Balls of validated tilts (an mpf is exact; one just above π/2 is π/2 rounded up)."""
+    import flint
+
+    from .balls import arb_from_mpf, theta_ball
+
+    half_pi = flint.arb.pi() / 2
+    out = []
+    for t in thetas:
+        if isinstance(t, mpmath.mpf):
+            ball = arb_from_mpf(t)
+            out.append(half_pi if ball > half_pi else ball)
+        else:
+            out.append(theta_ball(t, checked=True))
+    return out
+
+
+def _integrate(
+    disk: Disk,
+    thetas: Sequence[object],
+    theta0: object,
+    b0: object,
+    v00: object,
+    dps: int,
+    initial_digits: int | None,
+    requested: int | None,
+    slope: bool,
+    certify: bool = True,
+) -> tuple[list, list, list]:
+    """Balls of b, db/dθ (if `slope`, else an empty list) and v0, each certified to `dps` digits.
+
+    The working precision is raised (:data:`ATTEMPTS` tries) until every ball certifies; at the
+    last try a ball that holds 0 and is below 10^-dps of the size of the state there is a zero
+    (an exact 0). Then PrecisionLossError. With ``certify=False`` the first try is returned.
+    """
+    import flint
+
+    from .balls import bits_for, certifies, theta_ball, working_precision
+    from .equations._numeric import theta_rhs_arb
+    from .taylor import taylor_solve
+
+    lowest = _lowest(thetas)
+    with mpmath.workdps(20):
+        start = theta0.theta(20) if isinstance(theta0, SeedPoint) else _check_low(theta0, "theta0")
+        # an error at theta0 grows towards 0 like (theta0/theta)^3 in db/dtheta (b2' ~ theta^-3
+        # against b1' ~ theta^0 or theta); one more power as margin
+        growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
+    # towards π/2 nothing grows like that: those targets need the guard digits alone
+    extra_up = 5
+    extra = math.ceil(growth) + extra_up
+    system = rational_system(disk.alpha, disk.beta, disk.e)
+    work = dps
+    for attempt in range(ATTEMPTS):
+        work = dps + extra
+        bits = bits_for(work)
+        with working_precision(bits + 10), mpmath.workdps(work):
+            thb = _tilt_balls(thetas)
+            targets = [(x / 2).tan() for x in thb]
+            if isinstance(theta0, SeedPoint):
+                x0 = flint.arb(_fmpq(theta0.t))
+                y0 = list(_seed_balls(disk, theta0, bits + 10))
+            else:
+                x0 = (theta_ball(theta0, "theta0") / 2).tan()
+                y0 = [_ball(b0, "b0", initial_digits), _ball(v00, "v00", initial_digits)]
+            ys = taylor_solve(system, x0, y0, targets, (bits_for(dps + extra_up) + 4, bits + 4))
+            a, bt, e = _params_arb(disk)
+            size = max(1, (a + bt + e + 1) ** 2 / (bt * e**2 + 4 * a * (bt + 1)))
+            bs, dbs, vs, ok = [], [], [], True
+            for x, (b, v) in zip(thb, ys, strict=True):
+                db = None
+                if slope:
+                    # db/dθ = m_b b + m_v v; where the two cancel exactly (at a state's own θ0
+                    # with a zero slope) the ball only ever shrinks around 0: a zero of db/dθ
+                    angle = _Angle(x)
+                    m_b = theta_rhs_arb(angle, 1, 0, a, bt, e)[0]
+                    m_v = theta_rhs_arb(angle, 0, 1, a, bt, e)[0]
+                    db = m_b * b + m_v * v
+                    # the size of the terms inside m_b, m_v (they are ratios of polynomials in
+                    # α, β, e of this size over D tan θ, D sin θ), for an exact zero of db/dθ
+                    # that comes out of cancelling terms as a ball around 0 at every precision
+                    scale = ((abs(b) + abs(v)) * size / angle.sin()).upper()
+                    if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
+                        db = flint.arb(0)
+                if attempt == ATTEMPTS - 1:
+                    # last try: a ball that still holds 0 and is below 10^-dps of the size of
+                    # the state there is a zero (a root of b or v0 on the grid, to all digits)
+                    zsize = abs(b) + abs(v) + (abs(db) if db is not None else 0)
+                    zsize = zsize.upper() * flint.arb(10) ** -dps
+                    b, v = (_zero_if_below(z, zsize) for z in (b, v))
+                ok = ok and certifies(b, dps) and certifies(v, dps)
+                if db is not None:
+                    ok = ok and certifies(db, dps)
+                    dbs.append(db)
+                bs.append(b)
+                vs.append(v)
+        if ok or not certify:
+            return bs, dbs, vs
+        extra, extra_up = extra * 2 + 10, extra_up * 2 + 10
+    asked = dps if requested is None else requested
+    raise PrecisionLossError(
+        f"the ode method could not prove the {asked} digits asked for in b, db/dθ and v0 "
+        f"(working precision raised to {work} digits; a zero of b, db/dθ or v0 on the grid?)"
+    )
+
+
 def evaluate(
     disk: Disk,
     thetas: Sequence[object],
@@ -286,7 +436,7 @@ def evaluate(
         For a tilt below :data:`THETA_MIN` (checked before anything is computed).
     PrecisionLossError
         If the balls stay wider than 10^-dps relative after raising the precision
-        :data:`ATTEMPTS` − 1 times (by 18, 54, 126, 270 guard digits: enough for a value
+        :data:`ATTEMPTS` − 1 times (by 15, 45, 105, 225 guard digits: enough for a value
         10^-100 of the size of its terms, as b is next to one of its zeros).
 
     Examples
@@ -299,71 +449,58 @@ def evaluate(
     >>> abs(b0 - 1) < mpmath.mpf(10) ** -28, abs(v0 - mpmath.mpf("0.5")) < mpmath.mpf(10) ** -28
     (True, True)
     """
-    import flint
-
-    from .balls import arb_to_mpf, bits_for, certifies, theta_ball, working_precision
-    from .equations._numeric import theta_rhs_arb
-    from .taylor import taylor_solve
+    from .balls import arb_to_mpf
 
     check_dps(dps)
     if not thetas:
         return [], [], []
-    lowest = min(_check_low(t, "theta") for t in thetas)
-    with mpmath.workdps(20):
-        start = theta0.theta(20) if isinstance(theta0, SeedPoint) else _check_low(theta0, "theta0")
-        # an error at theta0 grows towards 0 like (theta0/theta)^3 in db/dtheta (b2' ~ theta^-3
-        # against b1' ~ theta^0 or theta); one more power as margin
-        growth = float(4 * mpmath.log10(start / lowest)) if lowest < start else 0.0
-    extra = math.ceil(growth) + 8
-    system = rational_system(disk.alpha, disk.beta, disk.e)
-    work = dps
-    for attempt in range(ATTEMPTS):
-        work = dps + extra
-        bits = bits_for(work)
-        with working_precision(bits + 10), mpmath.workdps(work):
-            thb = [theta_ball(t, checked=True) for t in thetas]  # checked above
-            targets = [(x / 2).tan() for x in thb]
-            if isinstance(theta0, SeedPoint):
-                x0 = flint.arb(_fmpq(theta0.t))
-                y0 = list(_seed_balls(disk, theta0, bits + 10))
-            else:
-                x0 = (theta_ball(theta0, "theta0") / 2).tan()
-                y0 = [_ball(b0, "b0", initial_digits), _ball(v00, "v00", initial_digits)]
-            ys = taylor_solve(system, x0, y0, targets, bits + 4)
-            a, bt, e = _params_arb(disk)
-            size = max(1, (a + bt + e + 1) ** 2 / (bt * e**2 + 4 * a * (bt + 1)))
-            bs, dbs, vs, ok = [], [], [], True
-            for x, (b, v) in zip(thb, ys, strict=True):
-                # db/dθ = m_b b + m_v v; where the two cancel exactly (at a state's own θ0 with
-                # a zero slope) the ball only ever shrinks around 0: that is a zero of db/dθ
-                m_b = theta_rhs_arb(x, 1, 0, a, bt, e)[0]
-                m_v = theta_rhs_arb(x, 0, 1, a, bt, e)[0]
-                db = m_b * b + m_v * v
-                # the size of the terms inside m_b, m_v (they are ratios of polynomials in
-                # α, β, e of this size over D tan θ, D sin θ), for an exact zero of db/dθ that
-                # comes out of cancelling terms as a ball around 0 at every precision
-                scale = ((abs(b) + abs(v)) * size / x.sin()).upper()
-                if db.contains(0) and db.rad() <= scale * flint.arb(10) ** -(work - 5):
-                    db = flint.arb(0)
-                if attempt == ATTEMPTS - 1:
-                    # last try: a ball that still holds 0 and is below 10^-dps of the size of
-                    # the state there is a zero (a root of b or v0 on the grid, to all digits)
-                    zsize = (abs(b) + abs(v) + abs(db)).upper() * flint.arb(10) ** -dps
-                    b, v = (_zero_if_below(z, zsize) for z in (b, v))
-                ok = ok and all(certifies(z, dps) for z in (b, db, v))
-                bs.append(b)
-                dbs.append(db)
-                vs.append(v)
-        if ok:
-            with mpmath.workdps(dps):
-                b_out, db_out, v_out = ([+arb_to_mpf(z) for z in col] for col in (bs, dbs, vs))
-                return b_out, db_out, v_out
-        extra = extra * 2 + 10
-    asked = dps if requested is None else requested
-    raise PrecisionLossError(
-        f"the ode method could not prove the {asked} digits asked for in b, db/dθ and v0 "
-        f"(working precision raised to {work} digits; a zero of b, db/dθ or v0 on the grid?)"
+    bs, dbs, vs = _integrate(
+        disk, thetas, theta0, b0, v00, dps, initial_digits, requested, slope=True
     )
+    with mpmath.workdps(dps):
+        b_out, db_out, v_out = ([+arb_to_mpf(z) for z in col] for col in (bs, dbs, vs))
+    return b_out, db_out, v_out
+
+
+def enclose(
+    disk: Disk,
+    thetas: Sequence[object],
+    theta0: object,
+    b0: object,
+    v00: object,
+    *,
+    dps: int = 30,
+    initial_digits: int | None = None,
+    certify: bool = True,
+) -> tuple[list, list]:
+    """Balls of b and v0 at every tilt (as :func:`evaluate`, without db/dθ and the rounding).
+
+    Each ball is certified to `dps` digits or is an exact 0 (a value that vanishes to all
+    digits at the last working precision tried, as in :func:`evaluate`). For a caller that
+    works in balls (the ode method, whose front end forms db/dθ itself from b and v0).
+
+    A tilt may also be a ball (flint.arb) that contains the true tilt: its values are then
+    enclosed over the whole ball (the series is evaluated on the ball of t = tan(θ/2), with
+    its proven tail at the ball's farthest point), so a caller need not enclose the rounding
+    of its tilts itself. Such a ball is as wide as the tilt's makes it at any precision:
+    with ``certify=False`` the balls of one working precision (`dps` plus guard digits) are
+    returned as they are, for a caller that checks every value itself and asks again.
+
+    Examples
+    --------
+    >>> (b,), (v,) = enclose(Disk.euler_toy(), [mpmath.mpf("1.25")], "0.4", 1, "0.5", dps=30)
+    >>> ref, _, _ = evaluate(Disk.euler_toy(), ["1.25"], "0.4", 1, "0.5", dps=40)
+    >>> from heundisk.balls import arb_from_mpf
+    >>> b.overlaps(arb_from_mpf(ref[0])), b.rad() < abs(b) * 1e-30
+    (True, True)
+    """
+    check_dps(dps)
+    if not thetas:
+        return [], []
+    bs, _, vs = _integrate(
+        disk, thetas, theta0, b0, v00, dps, initial_digits, None, slope=False, certify=certify
+    )
+    return bs, vs
 
 
 def _ball(x: object, name: str, digits: int | None):
@@ -503,15 +640,35 @@ def seed(
     """
     from .balls import bits_for, working_precision
 
+    point = seed_point(solution, dps=dps, down_to=down_to)
+    with working_precision(bits_for(dps) + 10):
+        b, v0 = _seed_balls(disk, point, bits_for(dps) + 10)
+    return point, b, v0, dps
+
+
+def seed_point(solution: str, *, dps: int, down_to: object | None = None) -> SeedPoint:
+    """The start of b1 or b2 as :func:`seed` validates it, without computing the state there.
+
+    :func:`evaluate` and :func:`enclose` given the :class:`SeedPoint` compute the state from the
+    Frobenius series at their own working precision; this is for a caller that needs nothing
+    else (the ode method).
+
+    Raises
+    ------
+    ParameterError
+        As :func:`seed`.
+
+    Examples
+    --------
+    >>> str(seed_point("log", dps=20))
+    '2*atan(1/8)'
+    """
     if solution not in ("regular", "log"):
         raise ParameterError("solution", repr(solution), "'regular' or 'log'")
     check_dps(dps)
     if down_to is not None:
         _check_low(down_to, "theta")
-    point = SeedPoint(solution)
-    with working_precision(bits_for(dps) + 10):
-        b, v0 = _seed_balls(disk, point, bits_for(dps) + 10)
-    return point, b, v0, dps
+    return SeedPoint(solution)
 
 
 @dataclass

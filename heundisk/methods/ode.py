@@ -1,8 +1,10 @@
 """The ODE method: Taylor integration of the first-order system (17)–(18) in θ, in balls.
 
-A thin adapter over :func:`heundisk.integrate.evaluate` (and :func:`heundisk.integrate.seed`
-for b1, b2, started from their Frobenius series at θ = 0). The balls hold the rounding errors and
-a proven Cauchy-majorant bound of the Taylor truncation error, so the guarantee is ``"proven"``
+A thin adapter over :func:`heundisk.integrate.enclose` (b1, b2 start at
+:func:`heundisk.integrate.seed_point`, from their Frobenius series at θ = 0): the balls of b and
+v0 are handed to the front end as they are, certified to the working digits. The balls hold the
+rounding errors and a proven majorant bound of the Taylor truncation error (from the partial
+fractions of the system's coefficients), so the guarantee is ``"proven"``
 (:data:`ODE_GUARANTEE`, which a test keeps equal to :data:`heundisk.integrate.GUARANTEE`).
 """
 
@@ -13,7 +15,7 @@ from collections.abc import Sequence
 import mpmath
 
 from ..parameters import Disk
-from .base import Method, Start, StateValues, ball_from_digits
+from .base import Method, Start, StateValues, UnresolvedValue
 
 __all__ = ["ODE_GUARANTEE", "OdeMethod"]
 
@@ -40,19 +42,22 @@ class OdeMethod(Method):
     backend = "heundisk.integrate (Taylor series of (17)-(18))"
 
     def start(self, disk: Disk, solution: str, dps: int, lowest: mpmath.mpf) -> Start:
-        """b1 or b2 at θ = π/4 by :func:`heundisk.integrate.seed`, with its correct digits."""
-        from ..integrate import seed
+        """b1 or b2 from θs = 2 atan(1/8) (:func:`heundisk.integrate.seed_point`).
 
-        theta0, b0, v00, digits = seed(disk, solution, dps=dps, down_to=lowest)
-        return Start(theta0, b0, v00, digits - 3)
+        The state there is not computed here: :func:`heundisk.integrate.enclose` computes it from
+        the Frobenius series at each working precision it tries (``b0``, ``v00`` are None).
+        """
+        from ..integrate import seed_point
+
+        return Start(seed_point(solution, dps=dps, down_to=lowest), None, None, dps - 3)
 
     def integrate(
         self, disk: Disk, thetas: Sequence[mpmath.mpf], start: Start, dps: int
     ) -> list[StateValues]:
-        """Balls of b and v0 by :func:`heundisk.integrate.evaluate` from `start`."""
-        from ..integrate import evaluate
+        """Balls of b and v0 by :func:`heundisk.integrate.enclose` from `start`."""
+        from ..integrate import enclose
 
-        b, _, v0 = evaluate(
+        b, v0 = enclose(
             disk,
             list(thetas),
             start.theta0,
@@ -61,7 +66,11 @@ class OdeMethod(Method):
             dps=dps,
             initial_digits=start.digits,
         )
-        return [
-            StateValues(ball_from_digits(x, dps), ball_from_digits(y, dps))
-            for x, y in zip(b, v0, strict=True)
-        ]
+        out = []
+        for x, y in zip(b, v0, strict=True):
+            if x == 0 or y == 0:
+                # a value that vanished to all digits: a relative method cannot vouch for an
+                # exact 0 there (the front end decides with more digits)
+                raise UnresolvedValue("a method returned 0 for a value it should resolve")
+            out.append(StateValues(x, y))
+        return out
