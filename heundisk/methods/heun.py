@@ -9,6 +9,7 @@ it the tilts as balls and it sums p·b1 + q·b2 as one series (:meth:`HeunMethod
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
@@ -80,9 +81,10 @@ class HeunMethod(Method):
     ) -> list[tuple[flint.arb, flint.arb]]:
         """Balls of b = p·b1 + q·b2 and db/dθ over tilt balls, summed as one series per region.
 
-        At the working precision of :func:`~heundisk.frobenius.evaluate` for `dps` digits (the
-        expansions are shared with it), without its retry loop: the front end checks the digits
-        of every value and asks again with more. p and q are exact numbers or balls.
+        At `dps` digits plus 16 guard bits, rounded up to a multiple of 32 (so that calls share
+        their expansions), without the retry loop of :func:`~heundisk.frobenius.evaluate`: the
+        front end, whose `dps` already holds its guard digits, checks the digits of every value
+        and asks again with more. p and q are exact numbers or balls.
 
         Examples
         --------
@@ -95,9 +97,9 @@ class HeunMethod(Method):
         True
         """
         from ..frobenius.continuation import centres_for, expansions
-        from ..frobenius.solutions import evaluate_balls, working_prec
+        from ..frobenius.solutions import evaluate_balls
 
-        prec = working_prec(dps)
+        prec = (math.ceil(dps * math.log2(10)) + 16 + 31) // 32 * 32
         exp = expansions(disk.gamma, disk.delta, prec, centres_for(prec))
         out = evaluate_balls(exp, list(thetas), p, q)
         for b, db in out:
