@@ -193,6 +193,19 @@ def render(
     | 1 | 2.5 |
     """
     if fmt == "csv":
+        # numbers need no quoting: join them, and keep csv's own quoting for any other cell
+        # (the counts below see a comma, quote or line break inside a cell)
+        lines = [",".join(columns), *(",".join(r) for r in rows)]
+        text = "\n".join(lines) + "\n"
+        width = len(columns)
+        if (
+            all(len(r) == width for r in rows)
+            and text.count(",") == (width - 1) * len(lines)
+            and text.count("\n") == len(lines)
+            and '"' not in text
+            and "\r" not in text
+        ):
+            return text
         buf = io.StringIO()
         writer = csv.writer(buf, lineterminator="\n")
         writer.writerow(columns)
