@@ -873,6 +873,7 @@ def solve(
     planar = disk.e == 0
     _check_domain(m, thetas, solution, planar)
     need = dps + 2  # digits each ball must certify before its midpoint is rounded to dps
+    need_bits = math.ceil(need * math.log2(10))
     cap = 2 * dps + _EXTRA_CAP
     guard = [GUARD_DIGITS] * len(thetas)
     done: list[tuple | None] = [None] * len(thetas)
@@ -906,6 +907,13 @@ def solve(
             ) from None
         for i, t, v in zip(todo, tilts, values, strict=True):
             balls = (v.b, v.db, v.v0)
+            # the usual case first: every ball holds `need` digits (an exact ball, 0 included,
+            # reports the largest accuracy; a ball that holds 0 a negative one)
+            if min(v.b.rel_accuracy_bits(), v.db.rel_accuracy_bits(), v.v0.rel_accuracy_bits()) >= (
+                need_bits
+            ):
+                done[i] = (t.value, balls, work)
+                continue
             digits = min(_digits_of(z) for z in balls)
             if digits >= need:
                 done[i] = (t.value, balls, work)
