@@ -586,9 +586,9 @@ def _shift(y: tuple, A, radius) -> tuple:
 
 @dataclass
 class _Values:
-    b: object
-    db: object
-    v0: object
+    b: flint.arb
+    db: flint.arb
+    v0: flint.arb
 
 
 def _evaluate(
