@@ -21,6 +21,7 @@ import sys
 import time
 from contextlib import contextmanager
 
+import _timing as timing  # the script beside this one
 import mpmath
 
 import heundisk.hypergeometric as hyp
@@ -63,12 +64,7 @@ def using(evaluate):
 
 
 def best(fn, repeat: int = REPEAT) -> float:
-    out = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        out = min(out, time.perf_counter() - t)
-    return out
+    return timing.best(fn, repeat)
 
 
 def cli(*args: str) -> None:

@@ -31,7 +31,8 @@ from heundisk.frobenius.continuation import expansions
 from heundisk.solve import InitialState, solve
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench_frobenius import hyp2f1_pointwise  # the script beside this one
+from _timing import best  # the scripts beside this one
+from bench_frobenius import hyp2f1_pointwise
 
 DISK = Disk.euler_toy()
 STATE = InitialState("pi/4", "1", "0.5")
@@ -41,12 +42,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def _best(fn, repeat: int = REPEAT) -> float:
-    best = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
+    return best(fn, repeat)
 
 
 def _cold(fn):

@@ -23,6 +23,8 @@ import sys
 import time
 import types
 
+from _timing import best  # the script beside this one
+
 import heundisk.solve  # noqa: F401  (the module, shadowed by the function of that name)
 from heundisk import Disk
 from heundisk.cli import main as cli_main
@@ -66,12 +68,7 @@ def _use(pair: tuple) -> None:
 
 
 def _best(fn, repeat: int) -> float:
-    best = float("inf")
-    for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t)
-    return best
+    return best(fn, repeat)
 
 
 def _cli() -> None:

@@ -12,6 +12,7 @@ import math
 import flint
 import mpmath
 import pytest
+from _taylor_reference import DPS, STATE, taylor_balls
 from flint import arb, arb_poly, arb_series
 
 from heundisk import Disk, integrate, taylor
@@ -20,10 +21,9 @@ from heundisk.balls import (
     arb_to_mpf,
     bits_for,
     certifies,
-    theta_ball,
     working_precision,
 )
-from heundisk.solve import InitialState, solve
+from heundisk.solve import solve
 
 DISKS = {"thin": Disk.thin(), "euler-toy": Disk.euler_toy()}
 CENTRES = ["1/1024", "0.1", "0.5", "1"]
@@ -101,20 +101,12 @@ def test_peak_at_the_pole_distance():
     assert not taylor._peak(1, arb("1.0001")).is_finite()  # beyond the pole: never
 
 
-DPS = 50
-STATE = InitialState("1", 1, "1/2")
 # many tilts: dense where the centres are (t from 0.001 to 1), some close to each other
 DENSE = [f"{k}/40" for k in range(1, 63)] + ["0.002", "0.0021", "pi/2", "1+1e-30"]
 
 
 def _dense_balls(disk, **kw):
-    bits = bits_for(DPS + 40)
-    system = integrate.rational_system(disk.alpha, disk.beta, disk.e)
-    with working_precision(bits + 10):
-        x0 = (theta_ball(STATE.theta0) / 2).tan()
-        y0 = [arb(flint.fmpq(1)), arb(flint.fmpq(1, 2))]
-        ts = [(theta_ball(t) / 2).tan() for t in DENSE]
-        return taylor.taylor_solve(system, x0, y0, ts, bits, **kw)
+    return taylor_balls(disk, DENSE, **kw)
 
 
 @pytest.fixture(scope="module")

@@ -8,15 +8,14 @@ the precision; the integrator runs at 50 digits on the hard points of issue 10 (
 import flint
 import mpmath
 import pytest
+from _taylor_reference import DPS, STATE, taylor_balls
 from flint import arb, fmpq_poly
 
 from heundisk import Disk, integrate, taylor
-from heundisk.balls import arb_from_mpf, bits_for, certifies, theta_ball, working_precision
+from heundisk.balls import arb_from_mpf, bits_for, certifies, working_precision
 from heundisk.equations._numeric import theta_rhs_arb
-from heundisk.solve import InitialState, solve
+from heundisk.solve import solve
 
-DPS = 50
-STATE = InitialState("1", 1, "1/2")
 POINTS = ["1e-8", "pi/6", "pi/2"]
 DISKS = {"thin": Disk.thin(), "euler-toy": Disk.euler_toy()}
 
@@ -27,14 +26,7 @@ def _reference(disk):
 
 
 def _balls(disk, **kw):
-    """(b, v0) balls at POINTS from the exact state, at about DPS digits."""
-    bits = bits_for(DPS + 40)  # 40 guard digits: towards 1e-8 the log mode grows like θ^-3
-    system = integrate.rational_system(disk.alpha, disk.beta, disk.e)
-    with working_precision(bits + 10):
-        x0 = (theta_ball(STATE.theta0) / 2).tan()
-        y0 = [arb(flint.fmpq(1)), arb(flint.fmpq(1, 2))]
-        ts = [(theta_ball(t) / 2).tan() for t in POINTS]
-        return taylor.taylor_solve(system, x0, y0, ts, bits, **kw)
+    return taylor_balls(disk, POINTS, **kw)
 
 
 def _contains(ball, ref) -> bool:
