@@ -15,11 +15,14 @@ A *solution* is the regular Frobenius solution ``"regular"`` (b1), the logarithm
 
 Everything that is not a method's own business is done here, once, the same way for all:
 
-* every tilt is read once, at the working precision, to an exact binary number; the methods
-  evaluate there, and the rounding is put back into the balls by a validated enclosure of the
-  solution over the rounding interval (Picard: y(θ̃) + [−δ, δ]·A(Θ)Y ⊆ Y);
+* every tilt is read once, at the working precision, to a ball that holds it and to an exact
+  binary number θ̃ (what the table shows). A method that encloses tilts (``encloses_tilts``:
+  heun, ode) evaluates over the ball; for the others the methods evaluate at θ̃, and the
+  rounding is put back into the balls by a validated enclosure of the solution over the
+  rounding interval (Picard: y(θ̃) + [−δ, δ]·A(Θ)Y ⊆ Y);
 * a particular solution is ``p b1 + q b2`` with (p, q) from the state through the Wronskian, in
-  balls (a state method integrates the state itself);
+  balls (a state method integrates the state itself; a method with ``combination`` sums
+  p b1 + q b2 as one series);
 * v0 and db/dθ come from the linear relation (17) in balls, with its coefficients formed
   exactly in α, β, e, so that a coefficient that vanishes (the b-coefficient of v0 for a planar
   disk) is an exact 0, not a rounding;
