@@ -416,7 +416,9 @@ def _majorant(system: RationalSystem, c: arb, rho: arb) -> arb:
                     total += 2 * w if pole else w  # the pair ±i: one bound for each
                 if frac.poly is not None:
                     coeffs = _shift(frac.poly, c)
-                    total += max(abs(e).upper() * r**m for m, e in enumerate(coeffs))
+                    total += functools.reduce(
+                        flint.arb.max, ((abs(e) * r**m).upper() for m, e in enumerate(coeffs))
+                    )
             B = B.max(total)
         return arb(B.upper())
 

@@ -30,6 +30,7 @@ if the mpmath value lies within 10^−(dps+1) of every point of the flint ball (
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from functools import lru_cache
@@ -290,7 +291,8 @@ def taylor_balls(
         N = n + 1  # the bound starts at f_N, f_{N+1} (the last two)
         if N < 8 or N % 8:
             continue
-        A = max(ap1, (ap1 * N + aq0) / (N + 2)) / ap0
+        # upper bounds, not Python's max (which keeps the first of two overlapping balls)
+        A = ap1.upper().max(((ap1 * N + aq0) / (N + 2)).upper()) / ap0
         B = (1 + aq1r / (N + 2)) / ap0
         lam = ((A + (A * A + 4 * B).sqrt()) / 2).upper()
         q = lam * rho
@@ -364,7 +366,7 @@ def regular_balls(
             taylor = None
             if len(members) >= _MIN_GROUP:
                 z0 = flint.acb(line_point(flint.arb(_centre_theta(k)))[0].mid())  # exact
-                reach = max((abs(z - z0).upper() for z, _ in zs), key=float)
+                reach = functools.reduce(flint.arb.max, (abs(z - z0).upper() for z, _ in zs))
                 # ball arithmetic lets the radii of the coefficients grow like the majorant
                 # (λ^n, λ ≈ 2.4/R), not like the coefficients: the recurrence runs with half
                 # as many bits again

@@ -1,7 +1,10 @@
 """The hypergeometric method: Gauss 2F1 through the Riemann form (23), connected to b1, b2.
 
 A thin adapter over :func:`heundisk.hypergeometric.evaluate`, which computes every value with
-mpmath's ``hyp2f1`` and again, independently, with python-flint's ``acb_hypgeom_2f1`` in balls,
+mpmath (``hyp2f1``; b1 in the band around π/6 by the Taylor series of the hypergeometric equation
+from ``hyp2f1`` values at its centres; b2 and states by the closed forms of
+:mod:`heundisk.hypergeometric.forms`) and again, independently, with python-flint's
+``acb_hypgeom_2f1`` in balls,
 and returns the mpmath value only where it lies within 10^−(dps+1) of the flint ball: its
 guarantee is ``"checked"`` (two independent evaluations agree).
 """

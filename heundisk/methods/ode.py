@@ -2,7 +2,8 @@
 
 A thin adapter over :func:`heundisk.integrate.enclose` (b1, b2 start at
 :func:`heundisk.integrate.seed_point`, from their Frobenius series at θ = 0): the balls of b and
-v0 are handed to the front end as they are, certified to the working digits. The balls hold the
+v0 are handed to the front end as they are (enclosures at one working precision over the whole
+tilt ball; the front end checks their digits and asks again with more). The balls hold the
 rounding errors and a proven majorant bound of the Taylor truncation error (from the partial
 fractions of the system's coefficients), so the guarantee is ``"proven"``
 (:data:`ODE_GUARANTEE`, which a test keeps equal to :data:`heundisk.integrate.GUARANTEE`).
