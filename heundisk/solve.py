@@ -955,8 +955,12 @@ def _check_domain(m: Method, thetas: list, solution, planar: bool) -> None:
             if type(value) is ExactTilt:
                 # a grid point lies in (0, π/2]: only the lower bound is in question, and a
                 # float estimate of a + b·π decides it unless a and b·π nearly cancel
-                a, b = value._a[0] / value._a[1], value._b[0] / value._b[1]
-                if abs(a) < 8 and abs(b) < 8 and a + b * math.pi > floor:
+                (an, ad), (bn, bd) = value._a, value._b
+                # |a|, |b| < 8 tested in integers first: a huge a or b (a + b·π small all the
+                # same) would overflow float()
+                if abs(an) < 8 * abs(ad) and abs(bn) < 8 * abs(bd) and (
+                    an / ad + bn / bd * math.pi > floor
+                ):
                     continue
             th = parse_theta(value, 30, name, planar=planar)
             if low is None:
@@ -1043,6 +1047,11 @@ class _ErrorBounds(MutableMapping):
 
     def __repr__(self) -> str:
         return repr(self._formed())
+
+    def __reduce__(self):
+        # the pending flint balls cannot be pickled or deep-copied: a copy is the plain dict
+        # (pickle, copy.deepcopy and dataclasses.asdict of a Table work as with a dict)
+        return (dict, (dict(self._formed()),))
 
 
 def _table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
