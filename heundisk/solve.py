@@ -742,8 +742,12 @@ def _state_values(m, disk, pts, solution, state, work) -> list[tuple]:
     else:
         text = solution.theta0
         start_reflected = state.reflected
+        # reflected: π − θ0 exactly (a number θ0 as its exact rational; its rounding state.point
+        # would start the integration off the state by up to 10^-work, outside every ball)
         theta0 = (
-            (f"pi-({text})" if isinstance(text, str) else state.point) if start_reflected else text
+            f"pi-({text if isinstance(text, str) else to_fraction(text, 'theta0')})"
+            if start_reflected
+            else text
         )
         v = -solution.v0 if start_reflected else solution.v0
         start = Start(theta0, solution.b0, v)
@@ -958,8 +962,10 @@ def _check_domain(m: Method, thetas: list, solution, planar: bool) -> None:
                 (an, ad), (bn, bd) = value._a, value._b
                 # |a|, |b| < 8 tested in integers first: a huge a or b (a + b·π small all the
                 # same) would overflow float()
-                if abs(an) < 8 * abs(ad) and abs(bn) < 8 * abs(bd) and (
-                    an / ad + bn / bd * math.pi > floor
+                if (
+                    abs(an) < 8 * abs(ad)
+                    and abs(bn) < 8 * abs(bd)
+                    and (an / ad + bn / bd * math.pi > floor)
                 ):
                     continue
             th = parse_theta(value, 30, name, planar=planar)
