@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import cProfile
+import math
 import os
 import platform
 import pstats
@@ -179,11 +180,21 @@ def _ms(x: float) -> str:
     return f"{x * 1e3:.1f} ms" if x < 1 else f"{x:.2f} s"
 
 
-def rows(quick: bool) -> list[tuple[str, str, str, str]]:
+def _met(ok: bool) -> str:
+    return "yes" if ok else "**no**"
+
+
+def _seconds(text: str) -> float:
+    """The seconds of a one_point() cell, inf if it failed or was stopped."""
+    return float(text[:-2]) if text.endswith(" s") and text[0].isdigit() else math.inf
+
+
+def rows(quick: bool) -> list[tuple[str, str, str, str, str]]:
     out = []
     _cli("--theta", "0.1", "--dps", "50")  # imports and first-call costs, outside the timings
-    one = _best(_cold(lambda: _cli("--theta", "0.1", "--dps", "50")))
-    full = _best(_cold(lambda: _cli("--theta", GRID, "--dps", "50")))
+    # the difference of two short timings: the best of more runs than elsewhere
+    one = _best(_cold(lambda: _cli("--theta", "0.1", "--dps", "50")), 7)
+    full = _best(_cold(lambda: _cli("--theta", GRID, "--dps", "50")), 7)
     hyp = hyp2f1_per_point(50)
     marginal = full - one
     out.append(
@@ -193,9 +204,10 @@ def rows(quick: bool) -> list[tuple[str, str, str, str]]:
             "≤ 30 ms, ≥ 300× hyp2f1",
             f"{hyp / (marginal / 1000):.0f}× faster per point than mpmath hyp2f1 "
             f"({_ms(hyp)} per point)",
+            _met(marginal <= 0.030 and hyp / (marginal / 1000) >= 300),
         )
     )
-    for dps, target in ((50, "≤ 12 ms"), (15, "≤ 6 ms"), (1000, "≤ 1 s")):
+    for dps, target, limit in ((50, "≤ 12 ms", 0.012), (15, "≤ 6 ms", 0.006), (1000, "≤ 1 s", 1.0)):
         c = core_cold(dps)
         s = solve_cold(dps)
         out.append(
@@ -206,6 +218,7 @@ def rows(quick: bool) -> list[tuple[str, str, str, str]]:
                 f"{hyp2f1_per_point(dps) * 1000 / c:.0f}× faster than hyp2f1 (b, db/dθ)"
                 if dps <= 100
                 else "",
+                _met(s <= limit),  # the target is for b, db/dθ and v0
             )
         )
     sec, err, setup, sec_d, err_d = float64_rows()
@@ -216,27 +229,38 @@ def rows(quick: bool) -> list[tuple[str, str, str, str]]:
             "≤ 25 ms, ≤ 1e-15, ≥ 100× DOP853",
             f"{sec_d / sec:.0f}× faster than scipy DOP853, warm ({_ms(sec_d)} at rtol 3e-14, "
             f"its best; error {err_d:.1e})",
+            _met(sec <= 0.025 and err <= 1e-15 and sec_d / sec >= 100),
         )
     )
     t_all = _best(lambda: _cli("--theta", GRID, "--dps", "50", "--method", "all"), 1)
-    out.append(("`--method all`, 1000 θ, 50 digits", _ms(t_all), "≤ 3 s", ""))
+    out.append(("`--method all`, 1000 θ, 50 digits", _ms(t_all), "≤ 3 s", "", _met(t_all <= 3)))
     t_ode = _best(lambda: _cli("--theta", GRID, "--dps", "50", "--method", "ode"), 1)
-    out.append(("ODE method, 1000 θ, 50 digits", _ms(t_ode), "≤ 0.25 s", ""))
+    out.append(("ODE method, 1000 θ, 50 digits", _ms(t_ode), "≤ 0.25 s", "", _met(t_ode <= 0.25)))
     if not quick:
         for m in ("heun", "hypergeometric", "ode"):
+            cell = one_point(3000, m, 150)
             out.append(
-                (f"one point (θ = 1.2) at 3000 digits, {m}", one_point(3000, m, 150), "≤ 30 s", "")
+                (
+                    f"one point (θ = 1.2) at 3000 digits, {m}",
+                    cell,
+                    "≤ 30 s",
+                    "",
+                    _met(_seconds(cell) <= 30),
+                )
             )
+        cell = one_point(10000, "heun", 240)
         out.append(
             (
                 "one point (θ = 1.2) at 10 000 digits, heun",
-                one_point(10000, "heun", 240),
+                cell,
                 "≤ 60 s",
                 "",
+                _met(_seconds(cell) <= 60),
             )
         )
-    out.append(("`heundisk --help`", _ms(help_seconds()), "≤ 0.2 s", ""))
-    out.append(("`heundisk table --help`", _ms(help_seconds("table")), "≤ 0.2 s", ""))
+    for args, name in (((), "`heundisk --help`"), (("table",), "`heundisk table --help`")):
+        sec = help_seconds(*args)
+        out.append((name, _ms(sec), "≤ 0.2 s", "", _met(sec <= 0.2)))
     return out
 
 
@@ -271,7 +295,7 @@ def main() -> None:
     )
     print("# issue 13 speed table. " + header)
     table = rows(args.quick)
-    lines = ["| job | measured | target | ratio in this run |", "|---|---|---|---|"]
+    lines = ["| job | measured | target | ratio in this run | met |", "|---|---|---|---|---|"]
     lines += ["| " + " | ".join(r) + " |" for r in table]
     lines += ["", profile_line() + "."]
     print("\n".join(lines))

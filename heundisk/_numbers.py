@@ -727,7 +727,9 @@ class ExactTilt(str):
     rounds a + b·π once to the precision asked for, without parsing. π/2 is π/2 at every precision,
     and the domain 0 < θ <= π/2 was decided exactly when the tilt was made.
 
-    Make one with :func:`exact_tilt` (from an expression) or :meth:`between` (a point of a range).
+    Make one with :func:`exact_tilt` (from an expression) or :meth:`between` (a point of a range):
+    both decide the domain exactly, and the readers trust it afterwards (a tilt made by calling
+    the constructor directly with a, b outside (0, π/2] is not checked again).
 
     Examples
     --------
