@@ -83,6 +83,7 @@ bits·ln 2/ln(ρ/h) terms) and raised until the proven tail there is below
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from contextlib import AbstractContextManager
@@ -417,7 +418,7 @@ def _majorant(system: RationalSystem, c: arb, rho: arb) -> arb:
                 if frac.poly is not None:
                     coeffs = _shift(frac.poly, c)
                     total += functools.reduce(
-                        flint.arb.max, ((abs(e) * r**m).upper() for m, e in enumerate(coeffs))
+                        arb.max, ((abs(e) * r**m).upper() for m, e in enumerate(coeffs))
                     )
             B = B.max(total)
         return arb(B.upper())

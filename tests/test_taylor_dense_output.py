@@ -220,3 +220,21 @@ def test_ode_method_hands_on_its_balls_tighter_than_digits():
             assert v.b.contains(arb_from_mpf(rb)) and v.v0.contains(arb_from_mpf(rv))
             with mpmath.workdps(dps):
                 assert v.b.rad() < ball_from_digits(+arb_to_mpf(v.b), dps).rad()
+
+
+def test_majorant_counts_a_polynomial_part():
+    # y' = ((1 + 3t + t^2)/t) y: a pole at 0 plus the polynomial part 3 + t (no disk has one,
+    # so a made-up system reaches that branch); leaving the part out is caught
+    from flint import fmpq_poly
+
+    system = taylor.RationalSystem(((fmpq_poly([1, 3, 1]),),), fmpq_poly([0, 1]))
+    assert system.fractions[0][0].poly is not None
+    with working_precision(200):
+        for c in ("0.1", "0.5", "2"):
+            worst, _ = _worst_ratio(system, arb(c))
+            assert worst <= 1
+        broken = copy.copy(system)
+        fractions = ((taylor.PartialFractions(system.fractions[0][0].parts, None),),)
+        object.__setattr__(broken, "fractions", fractions)
+        worst, _ = _worst_ratio(broken, arb("0.5"))
+    assert not worst <= 1
