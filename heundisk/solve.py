@@ -375,10 +375,8 @@ def _read_binary_tilt(value: mpmath.mpf, work: int) -> _Tilt | None:
         return None
     theta = mpmath.mp.make_mpf(from_man_exp(man, exp, dps_to_prec(work), "n"))
     ball = arb_from_mpf(value)
-    if theta == value:
-        return _Tilt(theta, ball, theta, flint.arb(0), False, value, ball)
-    radius = flint.arb(abs(ball - arb_from_mpf(theta)).upper())
-    return _Tilt(theta, ball, theta, radius, False, value, ball)
+    # the radius |value − θ̃| is formed from the ball if a method asks for it (0 when equal)
+    return _Tilt(theta, ball, theta, None, False, value, ball)
 
 
 def _read_tilt(value: object, work: int, planar: bool, name: str = "theta") -> _Tilt:
