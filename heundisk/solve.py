@@ -470,14 +470,8 @@ def _coefficients(disk: Disk) -> tuple[Fraction, ...]:
     return (k1, e / (2 * (bt + 1)), D / n, 2 * (D - 2 * bt * (bt + 1)) / D, 2 * bt * e / D, n / D)
 
 
-def _v0_from_db(c: tuple, th, b, db):
-    k1, k2, k3, _, _, _ = c
-    s, co = th.sin_cos()
-    return (_q(k1) * co + _q(k2) * s) * b + _q(k3) * s * db
-
-
 def _v0_all(c: tuple, tilts: list, values: list) -> list:
-    """v0 of (17) at every tilt from (b, db/dθ): :func:`_v0_from_db` with its balls formed once."""
+    """v0 of (17) at every tilt from (b, db/dθ); the coefficient balls are formed once."""
     k1, k2, k3 = (_q(x) for x in c[:3])
     out = []
     for t, (b, db) in zip(tilts, values, strict=True):
@@ -986,12 +980,6 @@ def _check_domain(m: Method, thetas: list, solution, planar: bool) -> None:
                     f"{name} <= pi - {lower} with the {m.name} method (closer to pi use heun or "
                     "hypergeometric)",
                 )
-
-
-def _rounded(x, prec: int) -> mpmath.mpf:
-    """The midpoint of the ball `x` rounded to nearest at `prec` bits (= ``+arb_to_mpf(x)``)."""
-    man, exp = x.mid().man_exp()
-    return mpmath.mp.make_mpf(from_man_exp(int(man), int(exp), prec, "n"))
 
 
 def _mid_and_error(z, prec: int) -> tuple[mpmath.mpf, mpmath.mpf]:

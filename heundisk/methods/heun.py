@@ -45,7 +45,7 @@ class HeunMethod(Method):
     def basis(
         self,
         disk: Disk,
-        thetas: Sequence[mpmath.mpf],
+        thetas: Sequence[mpmath.mpf | flint.arb],
         dps: int,
         need: tuple[bool, bool] = (True, True),
     ) -> list[BasisValues]:
