@@ -224,3 +224,61 @@ def test_the_time_to_fall_flat_is_a_new_key_after_the_others(capsys):
     d = json.loads(capsys.readouterr().out, parse_float=Decimal)["summary"]
     assert list(d)[: len(SUMMARY_KEYS)] == list(SUMMARY_KEYS)
     assert str(d["time_to_flat"]).startswith("1.236701739521677")
+
+
+
+# --- what the summary names: the turning points visited, the grazing contact at pi/2
+# (reaches_upright: tests/test_motion_event.py, theta_min only on the falling way)
+
+
+def test_falls_flat_names_only_a_turning_point_it_visits():
+    # regression: theta_max was the orbit's upper turning point even for a disk moving straight
+    # down; b = v0 = 0 is the compound pendulum: theta_max is where sin + (e/2) cos = E again
+    disk = Disk.euler_toy()
+    down = Motion(disk, MotionState("0.5", "-0.1", 0, 0), dps=8).summary()
+    assert down.kind == "falls_flat" and down.theta_max is None, down.theta_max
+    up = Motion(disk, MotionState("0.5", "0.1", 0, 0), dps=8)
+    _, _, e = constants(disk)
+    with mpmath.workdps(20):
+        J = constants(disk)[0] + 1 + e * e / 4
+        E = mpmath.sin(0.5) + e / 2 * mpmath.cos(0.5) + J * mpmath.mpf("0.1") ** 2 / 2
+        top = mpmath.findroot(lambda t: mpmath.sin(t) + e / 2 * mpmath.cos(t) - E, 0.51)
+    s = up.summary()
+    assert s.kind == "falls_flat" and _rel(s.theta_max, top) <= 4e-8, (s.theta_max, top)
+
+
+def test_a_start_upright_falling_back_grazes_the_second_rim():
+    disk = Disk.euler_toy()
+    with mpmath.workdps(30):
+        a, bt, e = constants(disk)
+        accel = time_rhs_mp(0, (mpmath.pi / 2, 0, 0, 0, mpmath.mpf("0.3"), 1, 0, 0), a, bt, e)[3]
+    assert accel < 0, accel  # the tilt falls back from pi/2: theta_max = pi/2, both rims touch
+    mo = Motion(disk, MotionState("pi/2", 0, "0.3", 1), dps=8)
+    assert len(mo.notes()) == 1 and "both rims" in mo.notes()[0], mo.notes()
+    # no note for a planar disk (regular upright) or a nutation below pi/2
+    assert Motion(Disk.thin(), MotionState("pi/2", 0, "0.3", 1), dps=8).notes() == []
+    assert Motion(disk, MotionState("1.0", 0, "1", "-2"), dps=8).notes() == []
+
+
+@pytest.mark.slow
+def test_the_grazing_note_on_the_command_line(capsys):
+    import json
+
+    args = ["motion", "--disk", "euler-toy", "--theta0", "pi/2", "--theta-dot0", "0"]
+    assert main([*args, "--b0", "0.3", "--v0", "1", "--format", "json", "--dps", "8"]) == 0
+    out = capsys.readouterr()
+    assert "heundisk: note: theta_max = pi/2: both rims" in out.err
+    doc = json.loads(out.out)
+    assert doc["summary"]["kind"] == "nutation" and "both rims" in doc["meta"]["notes"][0]
+
+
+def test_steady_upright_of_a_thick_disk_says_both_rims_touch(capsys):
+    import json
+
+    assert main(["steady", "--disk", "euler-toy", "--theta", "pi/2", "--v0", "1"]) == 0
+    assert "heundisk: note: theta = pi/2: both rims" in capsys.readouterr().err
+    main(["steady", "--disk", "euler-toy", "--theta", "pi/2", "--v0", "1", "--format", "json"])
+    assert "both rims" in json.loads(capsys.readouterr().out)["meta"]["notes"][0]
+    for disk, theta in (("thin", "pi/2"), ("euler-toy", "1.2")):
+        assert main(["steady", "--disk", disk, "--theta", theta, "--v0", "1"]) == 0
+        assert "note" not in capsys.readouterr().err

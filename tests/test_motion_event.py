@@ -60,7 +60,9 @@ def _errors(mo, m):
 def test_rows_up_to_the_event_agree_with_scipy(toy):
     rate, mo = toy
     s = mo.summary()
-    assert s.kind == "reaches_upright" and s.theta_min is not None
+    assert s.kind == "reaches_upright"
+    # the lower turning point is named only where the way passes it (falling)
+    assert (s.theta_min is not None) == (rate == RATES["falling"]), s.theta_min
     t_end = float(s.time_to_end)
     m = _scipy(rate, 0.98 * t_end, 7)  # several times before the event, t = 0 included
     err = _errors(mo, m)

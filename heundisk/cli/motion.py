@@ -261,10 +261,12 @@ def summary_dict(mo, units=None) -> dict:
 
 
 def warn(mo, units=None, series=None) -> None:
-    """The warnings and notes of a motion on stderr: lift-off, the upright reached."""
+    """The warnings and notes of a motion on stderr: its notes, lift-off, the upright reached."""
     import mpmath
 
     s = mo.summary()
+    for text in mo.notes():
+        print(f"heundisk: note: {text}", file=sys.stderr)
     if s.lifts_off:
         nmin, unit = s.normal_force_min, "M g"
         if units is not None and units.is_si and units.mass is not None:
@@ -302,6 +304,8 @@ def run(args: argparse.Namespace) -> int:
     mo = motion_from_args(args, units)
     times = parse_times(args.t) if args.t is not None else None
     meta = _meta(mo, units)
+    if mo.notes():
+        meta["notes"] = mo.notes()  # as on stderr (a key of meta only where there is a note)
     series = None
     if times is None:
         summary = summary_dict(mo, units)

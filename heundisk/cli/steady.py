@@ -12,7 +12,7 @@ from .. import __version__
 from ..core.numbers import check_dps, to_fraction
 from ..errors import ParameterError
 from ..output import FORMATS, json_cell, render
-from ..tilt import format_tilt
+from ..tilt import HALF_PI, format_tilt, read
 from .options import (
     add_disk_options,
     add_units_options,
@@ -174,6 +174,15 @@ def run(args: argparse.Namespace) -> int:
         radii = _si_radii(find(dps + 5), units, dps)
         rows = [row[:5] + list(rc) for row, rc in zip(rows, radii, strict=True)]
     meta["null"] = "contact_radius, cm_radius: infinite (straight rolling, b = 0)"
+    if disk.e != 0 and read(args.theta, "--theta", planar=False) == HALF_PI:
+        # a thick disk upright stands on both rims: the closed forms are the one-rim model's
+        note = (
+            "theta = pi/2: both rims of the thick disk touch the table; omega2 and stable are "
+            "those of the one-rim rolling model, whose nutation about pi/2 would go past pi/2 "
+            "(into the table)"
+        )
+        meta["notes"] = [note]
+        print(f"heundisk: note: {note}", file=sys.stderr)
     sys.stdout.write(render(steady.COLUMNS, rows, args.format, meta, payload_key="motions"))
     return 0
 

@@ -28,7 +28,7 @@ from ..errors import MotionKindError, ParameterError, PrecisionLossError
 from ..parameters import Disk
 from ..state import InitialState
 from .potential import EffectivePotential, read_theta0
-from .quadrature import Nutation, nutation, time_to_end
+from .quadrature import Nutation, _bounce, nutation, time_to_end
 from .series import horner_np
 from .turning_points import turning_points
 
@@ -46,6 +46,11 @@ class MotionSummary:
     ``lifts_off`` is True when the normal force becomes negative somewhere: the rolling model does
     not hold there (the disk would leave the table). ``errors`` holds the estimated absolute
     errors of the quadratures.
+
+    ``theta_min`` and ``theta_max`` are turning points the motion visits: for the kinds that
+    end (``reaches_upright``, ``falls_flat``) the turning point behind θ0 is given only when the
+    tilt first moves towards it (θ̇0 pointing away from the end, or θ̇0 = 0 there); a disk that
+    goes straight to the end never visits it, and it is None (an empty cell).
     """
 
     kind: str
@@ -204,6 +209,10 @@ class Motion:
                 )
             )
             out["theta_min"], out["theta_max"] = tp.theta_min, tp.theta_max
+            if tp.theta_end is not None and _bounce(self.pot, tp) is None:
+                # the turning point behind θ0 (away from the end) is one of the orbit, not of
+                # the motion: the disk goes straight to the end and never visits it
+                out["theta_min" if tp.upward else "theta_max"] = None
             errors = {}
             nut = self.nutation()
             if nut is not None:
@@ -251,6 +260,31 @@ class Motion:
             )
         self._summary = summary
         return summary
+
+    def notes(self) -> list[str]:
+        """Remarks on the validity of the result (empty for most motions), one sentence each.
+
+        A thick disk (e > 0) at θ = π/2 touches the table with both rims. A nutation whose
+        θ_max is exactly π/2 (a start there at rest with θ̈ < 0), or a steady motion at π/2,
+        grazes that contact: the one-rim model is followed as if the second rim were not there
+        (numerically right for the model, but a real disk may bounce on its other rim).
+
+        Examples
+        --------
+        >>> from heundisk import InitialState
+        >>> Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0)).notes()
+        []
+        """
+        tp = self._turning()
+        if self.disk.e == 0 or tp.kind not in ("nutation", "steady") or tp.theta_max is None:
+            return []
+        with mpmath.workdps(tp.digits):
+            if tp.theta_max != mpmath.pi / 2:
+                return []
+        return [
+            "theta_max = pi/2: both rims of the thick disk touch the table there (a grazing "
+            "contact); the motion is that of the one-rim rolling model"
+        ]
 
     def _forces_along(self, pieces):
         from .forces import contact_forces, extremum_along
