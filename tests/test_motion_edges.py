@@ -282,3 +282,34 @@ def test_steady_upright_of_a_thick_disk_says_both_rims_touch(capsys):
     for disk, theta in (("thin", "pi/2"), ("euler-toy", "1.2")):
         assert main(["steady", "--disk", disk, "--theta", theta, "--v0", "1"]) == 0
         assert "note" not in capsys.readouterr().err
+
+
+# --- a nearly steady state: the steady b rounded to 13 digits is a tiny nutation
+
+
+def test_a_rounded_steady_state_is_its_small_nutation():
+    # regression: exit 1, "no certified positive value of E - U next to theta0" (the other
+    # turning point, ~1e-14 away, lay inside the scan's first step of 1e-12)
+    from heundisk import steady
+
+    disk = Disk.euler_toy()
+    mo = Motion(disk, MotionState("1.2", 0, "0.0474621792975", -3), dps=12)
+    s = mo.summary()
+    assert s.kind == "nutation"
+    # the independent references: the steady module's closed-form omega^2 at this tilt (ball
+    # arithmetic) and the tilt's acceleration at the start from the Newton-Euler equations
+    (st,) = [m for m in steady.from_v0(disk, "1.2", -3, dps=30) if m.b < 1]
+    with mpmath.workdps(40):
+        a, bt, e = constants(disk)
+        y = (mpmath.mpf("1.2"), 0, 0, 0, mpmath.mpf("0.0474621792975"), mpmath.mpf(-3), 0, 0)
+        accel = time_rhs_mp(0, y, a, bt, e)[3]
+        omega = mpmath.sqrt(st.omega2)
+        # the period -> 2 pi/omega as the amplitude -> 0: here the amplitude is 1e-14 and b0 is
+        # 2.4e-14 from the steady b (a relative change of that order in omega), below 1e-12
+        assert _rel(s.period, 2 * mpmath.pi / omega) <= 4e-12, (s.period, 2 * mpmath.pi / omega)
+        # the other turning point at theta0 + 2 theta''/omega^2 (to first order in the amplitude)
+        other = (s.theta_min if accel < 0 else s.theta_max) - mpmath.mpf("1.2")
+        want = 2 * accel / st.omega2
+        assert abs(want) < 1e-13, want
+        # first order: the relative error is O(d U'''/U'') ~ 1e-14; a 100x margin
+        assert _rel(other, want) <= 1e-12, (other, want)

@@ -178,9 +178,17 @@ def turning_points(pot: EffectivePotential, *, digits: int) -> TurningPoints:
                 break
         brackets[name] = found
         last[name] = prev
+    extra = 0  # digits the roots need beyond `digits` (a tiny amplitude)
     if td0 == 0:
         # θ0 is a root itself, exactly: the upper one where U rises (the motion goes down)
         brackets["up" if dU0 > 0 else "down"] = (theta0, theta0)
+        falling = "down" if dU0 > 0 else "up"
+        br = brackets[falling]
+        if br is not None and br[0] is None:
+            # E - U < 0 already at the scan's first node: a nearly steady state, whose other
+            # turning point lies closer to θ0 than 10^-12
+            a, c, extra = _small_nutation(pot, size)
+            brackets[falling] = (a, c)
     if brackets["down"] is None and last["down"] is not None and pot.barrier(20) != 0:
         # b has a part q b2 ~ 4q/θ²: a centrifugal barrier below the scan's 10^-8
         brackets["down"] = _barrier_bracket(pot, E, last["down"], size)
@@ -194,7 +202,8 @@ def turning_points(pot: EffectivePotential, *, digits: int) -> TurningPoints:
         else:
             if br[0] is None:
                 raise PrecisionLossError("no certified positive value of E - U next to theta0")
-            roots[name] = _refine(pot, E, br[0], br[1], digits)
+            roots[name] = _refine(pot, E, br[0], br[1], digits + extra, extra)
+    digits += extra
     with mpmath.workdps(digits):
         # θ0 itself, where it is a root, at the full precision (not the scan's)
         theta0 = read_theta0(pot.state.theta0, digits, pot.disk)
@@ -249,18 +258,62 @@ def _barrier_bracket(pot: EffectivePotential, E, start, size) -> tuple:
     raise PrecisionLossError("no turning point above 10^-1000 below the centrifugal barrier")
 
 
+def _small_nutation(pot: EffectivePotential, size) -> tuple:
+    r"""A bracket (a, c), F(a) > 0 > F(c), of the turning point next to θ0 of a tiny nutation.
+
+    θ̇0 = 0 and θ0 is the upper root on the side where U falls; the other root is, to first
+    order, at :math:`\theta_0 + d` with :math:`d = -2U'(\theta_0)/U''(\theta_0)` (U'' from
+    U' at θ0 ± 10⁻⁸, an estimate that only places the bracket). E − U is of size U''d² there
+    while the terms of U are of size 1: the signs at θ0 + d/2 (≈ U''d²/8 > 0) and θ0 + 2d
+    (≈ −U''d² < 0) are taken at 25 + 2 log10(1/|d|) digits. Returns (a, c, extra), extra the
+    digits the roots need beyond the relative `digits` asked (log10 |θ0/d|, so that the
+    amplitude itself has them).
+
+    Raises PrecisionLossError where U'' ≤ 0 or a sign is not certified.
+    """
+    work = _SCAN_DPS + 10
+    with mpmath.workdps(work):
+        th0 = read_theta0(pot.state.theta0, work, pot.disk)
+        delta = mpmath.mpf(10) ** -8 * max(1, abs(th0))
+        s = pot.sample([pot.state.theta0, th0 - delta, th0 + delta], work)
+        curv = (s.dU[2] - s.dU[1]) / (2 * delta)
+        if curv <= 0 or s.dU[0] == 0:
+            raise PrecisionLossError("no certified positive value of E - U next to theta0")
+        d = -2 * s.dU[0] / curv
+        digits_d = math.ceil(-float(mpmath.log10(abs(d))))
+    work = _SCAN_DPS + 2 * max(digits_d, 0) + 5
+    with mpmath.workdps(work):
+        th0 = read_theta0(pot.state.theta0, work, pot.disk)
+        xs = [th0 + d / 2, th0 + 2 * d]
+        s = pot.sample(xs, work)
+        E = pot.energy(work)
+        tol = mpmath.mpf(10) ** (3 - work)
+        F = [E - U for U in s.U]
+        err = [tol * _scale(E, s.U[i], s.b[i], s.v0[i], size) for i in range(2)]
+        if not (F[0] > err[0] and F[1] < -err[1]):
+            raise PrecisionLossError(
+                "no certified positive value of E - U next to theta0 (a nearly steady state: "
+                f"the other turning point, about {mpmath.nstr(d, 3)} away, is not resolved at "
+                f"{work} digits)"
+            )
+    extra = max(0, math.ceil(float(mpmath.log10(abs(th0) / abs(d)))))
+    return xs[0], xs[1], extra
+
+
 def _steady(pot: EffectivePotential, digits: int) -> TurningPoints:
     with mpmath.workdps(digits):
         theta0 = read_theta0(pot.state.theta0, digits, pot.disk)
         return TurningPoints("steady", theta0, theta0, theta0, pot.energy(digits), digits)
 
 
-def _refine(pot: EffectivePotential, E, a, c, digits: int) -> mpmath.mpf:
+def _refine(pot: EffectivePotential, E, a, c, digits: int, extra: int = 0) -> mpmath.mpf:
     """The root of E − U in the bracket (a, c) (F(a) > 0 > F(c)), to `digits` digits.
 
     Newton's method, a bisection step whenever it would leave the bracket; at each precision
     until the step is below 10^-(prec-8) relative, then at twice the precision (each time from
     the scan's certified bracket: the signs that shrank it at the lower precision may be noise).
+    `extra` digits are added to every evaluation (a root within 10^-extra of θ0, where E − U
+    is of size 10^-extra times its slope near the root).
     """
     prec = _SCAN_DPS
     with mpmath.workdps(prec):
@@ -270,9 +323,9 @@ def _refine(pot: EffectivePotential, E, a, c, digits: int) -> mpmath.mpf:
         # signs near the root are noise at the previous precision: start from the scan's bracket
         a, c = bracket
         for _ in range(80):
-            with mpmath.workdps(prec + 10):
-                s = pot.sample([x], prec + 10)
-                F, dF = pot.energy(prec + 10) - s.U[0], -s.dU[0]
+            with mpmath.workdps(prec + 10 + extra):
+                s = pot.sample([x], prec + 10 + extra)
+                F, dF = pot.energy(prec + 10 + extra) - s.U[0], -s.dU[0]
                 if F > 0:
                     a = x
                 else:
