@@ -226,7 +226,6 @@ def test_the_time_to_fall_flat_is_a_new_key_after_the_others(capsys):
     assert str(d["time_to_flat"]).startswith("1.236701739521677")
 
 
-
 # --- what the summary names: the turning points visited, the grazing contact at pi/2
 # (reaches_upright: tests/test_motion_event.py, theta_min only on the falling way)
 
@@ -313,3 +312,63 @@ def test_a_rounded_steady_state_is_its_small_nutation():
         assert abs(want) < 1e-13, want
         # first order: the relative error is O(d U'''/U'') ~ 1e-14; a 100x margin
         assert _rel(other, want) <= 1e-12, (other, want)
+
+
+# --- huge spin and tilts below 1e-8 (issue 20: refused, "no certified positive value ...")
+
+
+def test_a_huge_spin_is_a_fast_tiny_nutation():
+    # regression: refused; the gyroscopic stiffness (U'' ~ 3e12) puts the other turning point
+    # 2.7e-13 from theta0, inside the scan's first step
+    disk = Disk.euler_toy()
+    s = Motion(disk, MotionState("1.0", 0, 0, "1e6"), dps=16).summary()
+    assert s.kind == "nutation"
+    with mpmath.workdps(36):  # theta - 1 ~ 1e-13 to 16 digits of itself: 29 digits of theta
+        f = trajectory(disk, mpmath.mpf(1), 0, 0, "1e6")
+        half, full = f(s.period / 2), f(s.period)
+        # the amplitude (2.7e-13) to 16 digits of theta0 at least, and relative to itself
+        assert abs(half[0] - s.theta_min) <= 4e-16 * abs(1 - s.theta_min), (half[0], s.theta_min)
+        assert abs(full[0] - 1) <= 4e-16 * abs(1 - s.theta_min), full[0]
+        # 16 digits asked (estimated): 4x margin on the psi advance and the displacement
+        assert _rel(s.delta_psi, full[2]) <= 4e-16, (s.delta_psi, full[2])
+        assert _rel(s.contact_displacement.real, full[6]) <= 4e-16, (s.contact_displacement, full)
+
+
+def test_a_tilt_below_1e_minus_8_is_a_nutation_behind_its_barrier():
+    # regression: refused (the scan started at 1e-8, above theta0): the fast sibling of the
+    # two slow tests below (the turning points only)
+    mo = Motion(Disk.thin(), MotionState("1e-9", 0, 1, 1), dps=8)
+    tp = mo._turning()
+    assert tp.kind == "nutation" and _rel(tp.theta_max, "1e-9") <= 1e-25, tp.theta_max
+    assert 0 < tp.theta_min < mpmath.mpf("1e-13"), tp.theta_min
+
+
+@pytest.mark.slow
+def test_a_tilt_below_1e_minus_8_at_a_quarter_period():
+    # the motion at a quarter period against the Newton-Euler integration (~15 s): the time
+    # series uses the period and the series of t(u), a wrong quadrature moves theta there
+    disk = Disk.thin()
+    mo = Motion(disk, MotionState("1e-9", 0, 1, 1), dps=16)
+    s = mo.summary()
+    ser = mo.at([s.period / 4])
+    with mpmath.workdps(22):
+        y = trajectory(disk, mpmath.mpf("1e-9"), 0, 1, 1)(s.period / 4)
+    # dps 16, relative to the size of each angle over the period (phi and psi change mostly
+    # near theta_min, where b ~ 1e10): 4x margin
+    for col, k, size in (
+        ("theta", 0, s.theta_max),
+        ("phi", 1, s.delta_phi),
+        ("psi", 2, s.delta_psi),
+    ):
+        err = abs(ser.columns[col][0] - y[k])
+        assert err <= 4e-16 * abs(size), (col, ser.columns[col][0], y[k])
+
+
+@pytest.mark.slow
+def test_a_tilt_below_1e_minus_8_reaches_its_theta_min_at_half_the_period():
+    # the Newton-Euler integration through the barrier (b ~ 1e10 there; ~40 s)
+    disk = Disk.thin()
+    s = Motion(disk, MotionState("1e-9", 0, 1, 1), dps=16).summary()
+    with mpmath.workdps(22):
+        half = trajectory(disk, mpmath.mpf("1e-9"), 0, 1, 1)(s.period / 2)
+    assert _rel(s.theta_min, half[0]) <= 4e-16, (s.theta_min, half[0])

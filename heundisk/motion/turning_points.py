@@ -42,6 +42,7 @@ KINDS = ("nutation", "steady", "reaches_upright", "falls_flat")
 
 _SCAN_DPS = 25
 _NEAREST = 12  # the scan starts 10^-12 from θ0
+_LOWEST = mpmath.mpf(10) ** -8  # the scan's lowest tilt (θ0/2 below it)
 
 
 @dataclass
@@ -94,14 +95,17 @@ def _scale(E, U, b, v, disk_size) -> mpmath.mpf:
 
 
 def _scan_nodes(theta0, lo, hi) -> tuple[list, list]:
-    """Tilts above and below θ0, geometric in the distance to θ0, in walking order."""
+    """Tilts above and below θ0, geometric in the distance to θ0, in walking order.
+
+    The nearest at 10^-12 of θ0 (relative below θ0 = 1: a tiny tilt is resolved as well).
+    """
     up: list = []
     down: list = []
     for side, end in ((up, hi), (down, lo)):
         span = abs(end - theta0)
         if span <= 0:
             continue
-        d = mpmath.mpf(10) ** -_NEAREST
+        d = mpmath.mpf(10) ** -_NEAREST * min(1, abs(theta0))
         while d < span:
             for f in (1, mpmath.mpf(3) / 2):
                 x = theta0 + (d * f if end > theta0 else -d * f)
@@ -143,10 +147,16 @@ def turning_points(pot: EffectivePotential, *, digits: int) -> TurningPoints:
     work = _SCAN_DPS
     with mpmath.workdps(work):
         theta0 = read_theta0(pot.state.theta0, work, pot.disk)
+    if theta0 < _LOWEST:
+        # below 10^-8 the scan goes down to θ0/2 (further down: the barrier's walk), and the
+        # terms of U grow like θ^-4 against E - U (see _barrier_bracket): 4 log10(1/θ) digits
+        work += 4 * math.ceil(-float(mpmath.log10(theta0 / 2)))
+    with mpmath.workdps(work):
+        theta0 = read_theta0(pot.state.theta0, work, pot.disk)
         E = pot.energy(work)
         a, bt, e, _ = pot.constants(work)
         size = 2 + a + bt + e * e
-        lo = mpmath.mpf(10) ** -8
+        lo = min(_LOWEST, theta0 / 2)
         hi = upper_limit(pot, work)
         up, down = _scan_nodes(theta0, lo, hi)
     s = pot.sample([theta0, *up, *down], work)
