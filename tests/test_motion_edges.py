@@ -5,6 +5,8 @@ Newton-Euler integration) and mpmath's Taylor integration of (5)-(12) here
 (tests/_motion_reference.py), with the events located on its dense solution.
 """
 
+import functools
+
 import mpmath
 import pytest
 from _motion_reference import constants, crossing, trajectory
@@ -183,11 +185,16 @@ def _pendulum(disk, theta0):
     return E, mpmath.quad(lambda t: 1 / mpmath.sqrt(2 * (E - z(t)) / J), [0, theta0])
 
 
+@functools.cache
+def _flat25():
+    """euler-toy 0.5, 0, 0, 0 at 25 digits (the compound pendulum), shared by two tests."""
+    return Motion(Disk.euler_toy(), MotionState("0.5", 0, 0, 0), dps=25).summary()
+
+
 def test_the_time_to_fall_flat():
     # regression: there was no time to the end for falls_flat; issue 20: t = 1.2367017395...
     disk = Disk.euler_toy()
-    mo = Motion(disk, MotionState("0.5", 0, 0, 0), dps=25)
-    s = mo.summary()
+    s = _flat25()
     with mpmath.workdps(40):
         E, t = _pendulum(disk, mpmath.mpf("0.5"))
     assert _rel(s.energy, E) <= 1e-25, (s.energy, E)
@@ -372,3 +379,46 @@ def test_a_tilt_below_1e_minus_8_reaches_its_theta_min_at_half_the_period():
     with mpmath.workdps(22):
         half = trajectory(disk, mpmath.mpf("1e-9"), 0, 1, 1)(s.period / 2)
     assert _rel(s.theta_min, half[0]) <= 4e-16, (s.theta_min, half[0])
+
+
+# --- falling flat: the friction ratio's supremum is its theta -> 0 limit
+
+
+def test_falls_flat_prints_the_supremum_of_the_friction_ratio():
+    # regression: printed 5.606069027829611999532674, the maximum over [theta_c, theta0] with a
+    # cut-off theta_c ~ 3e-9; issue 20: the supremum is 5.606069091844779098 (the theta -> 0
+    # limit), and the generated force functions at theta = 0 (another transcription of the
+    # sympy forces than the closed form in Motion._flat_limit) give it to 25 digits
+    from heundisk.equations._numeric_forces import friction_force_mp, normal_force_mp
+
+    disk = Disk.euler_toy()
+    s = _flat25()
+    assert _rel(s.friction_ratio_max, "5.606069091844779098") <= 4 * 5e-19, s.friction_ratio_max
+    with mpmath.workdps(40):
+        a, bt, e = constants(disk)
+        E, _ = _pendulum(disk, mpmath.mpf("0.5"))
+        J = a + 1 + e * e / 4
+        td = -mpmath.sqrt(2 * (E - e / 2) / J)
+        N = normal_force_mp(0, td, 0, 0, a, bt, e)
+        fu, fn = friction_force_mp(0, td, 0, 0, a, bt, e)
+        ref = mpmath.sqrt(fu * fu + fn * fn) / N
+    assert _rel(s.friction_ratio_max, ref) <= 4e-25, (s.friction_ratio_max, ref)
+    assert s.normal_force_min <= N * (1 + mpmath.mpf(10) ** -25), (s.normal_force_min, N)
+
+
+@pytest.mark.slow
+def test_the_flat_limit_of_the_forces_from_the_sympy_derivation():
+    # Motion._flat_limit's closed form against heundisk.equations.forces (~70 s to derive)
+    import sympy as sp
+
+    from heundisk.equations import forces
+    from heundisk.equations import kinematics as k
+
+    w = sp.Symbol("w", positive=True)
+    sub = {k.theta: 0, k.phid: 0, k.psid: 0, k.thetad: sp.sqrt(w)}
+    J = k.alpha + 1 + k.e**2 / 4
+    N0 = (4 * k.alpha + k.e**2) / (4 * J) - k.e * w / 2
+    assert sp.simplify(forces.normal_force().subs(sub) - N0) == 0
+    Fu, Fn = forces.friction_force()
+    assert sp.simplify(Fu.subs(sub)) == 0
+    assert sp.simplify(Fn.subs(sub) - (w - k.e / (2 * J))) == 0

@@ -248,6 +248,12 @@ class Motion:
                 if tp.theta_end == 0:
                     out["time_to_flat"] = time_to_end(self.pot, tp, dps, guard=2)[0] / s
                 N, ratio = self._forces_along(states)
+                if tp.theta_end == 0:
+                    # the path stops 10^-8 short of θ = 0, where the extremes lie: the θ -> 0
+                    # limit in closed form joins them (the supremum, not a sampled maximum)
+                    N0, r0 = self._flat_limit(tp)
+                    N = min(N, N0)
+                    ratio = None if N <= 0 else max(r0, ratio if ratio is not None else r0)
                 N = floor(N, path_size(self.pot, states, self._work), dps)
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
@@ -311,6 +317,29 @@ class Motion:
             if low <= 0:
                 return low, None
             return low, max(extremum_along(ratio, pieces, state, self.dps, 1))
+
+    def _flat_limit(self, tp):
+        r"""(N, |F_h|/N) as θ -> 0 of a disk that falls flat (b ≡ 0: b0 = v00 = 0, q = 0).
+
+        With φ̇ = ψ̇ = 0 the forces of :mod:`heundisk.equations.forces` at θ = 0 are, in closed
+        form (derived with sympy; tests/test_motion_edges.py re-derives them),
+
+        .. math::
+
+            N_0 = \frac{4\alpha + e^2}{4J} - \frac{e\,w}{2}, \qquad F_u = 0, \qquad
+            F_{n,0} = w - \frac{e}{2J}, \qquad w = \dot\theta^2(0) = \frac{2(E - U(0))}{J},
+
+        with U(0) = e/2 (the centre's height on the face). The ratio is None where N0 ≤ 0.
+        """
+        if self.state.b0 != 0 or self.state.v0 != 0:
+            # q = 0 is decided exactly only for b ≡ 0 (EffectivePotential.barrier)
+            raise PrecisionLossError("the limit theta -> 0 of the forces needs b0 = v0 = 0")
+        with mpmath.workdps(self._work):
+            a, _, e, J = self.pot.constants(self._work)
+            w = 2 * (self.pot.energy(self._work) - e / 2) / J
+            N0 = (4 * a + e * e) / (4 * J) - e * w / 2
+            F0 = w - e / (2 * J)
+            return N0, (abs(F0) / N0 if N0 > 0 else None)
 
     def _steady_forces(self):
         from .forces import contact_forces
