@@ -63,7 +63,14 @@ def add(sub: argparse._SubParsersAction) -> None:
     add_disk_options(p)
     add_state_options(p, required=True)
     add_units_options(p)
-    p.add_argument("--dps", type=int, default=16, help="significant digits (default 16)")
+    p.add_argument(
+        "--dps",
+        type=int,
+        default=16,
+        help="significant digits (default 16; 1 to 10000 are read, but the quadratures stop at "
+        "4096 nodes, about 5 per digit on an ordinary nutation: up to about 800 digits, fewer "
+        "near a separatrix or a singular point)",
+    )
     p.add_argument(
         "--t",
         default=None,

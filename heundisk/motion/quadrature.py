@@ -355,9 +355,33 @@ def nutation(pot: EffectivePotential, tp: TurningPoints, dps: int, *, guard: int
                 _apply_floor(final, dps)
             return final
         prev = cur
-    raise PrecisionLossError(
-        f"the quadratures did not converge to {dps} digits with {_N_MAX} nodes "
-        "(the turning points may be too close to a singular point)"
+    raise PrecisionLossError(_not_converged(nodes, dps))
+
+
+def _not_converged(nodes: _Nodes, dps: int) -> str:
+    """Why the rules did not agree by 4096 nodes, as measured on the samples.
+
+    A dip of G (∝ E − U between the turning points) far below its typical size is a complex
+    pair of zeros of E − U next to the real axis (the orbit passes close to a maximum of U, an
+    unstable steady motion: a separatrix); the trapezoidal rule in u then converges like
+    exp(−N√(G_min/G_max)) (about), the period grows like log(G_max/G_min).
+    """
+    Gs = [G for _, G, _, _ in nodes.cache.values()]
+    with mpmath.workdps(15):
+        ratio = min(Gs) / max(Gs)
+        th = min(nodes.cache.values(), key=lambda x: x[1])[0]
+        if ratio < mpmath.mpf("1e-3"):
+            return (
+                f"the quadratures did not converge to {dps} digits with {_N_MAX} nodes: "
+                f"E - U dips to {mpmath.nstr(ratio, 2)} of its size at theta ~ "
+                f"{mpmath.nstr(th, 6)} (the orbit passes close to a maximum of U, an unstable "
+                "steady motion: near a separatrix the rule needs about 1/sqrt of that ratio "
+                "times more nodes; not supported yet)"
+            )
+    return (
+        f"the quadratures did not converge to {dps} digits with {_N_MAX} nodes (an ordinary "
+        f"nutation needs about 5 dps nodes: --dps up to about 800; or the turning points are "
+        "too close to a singular point)"
     )
 
 
