@@ -422,3 +422,63 @@ def test_the_flat_limit_of_the_forces_from_the_sympy_derivation():
     Fu, Fn = forces.friction_force()
     assert sp.simplify(Fu.subs(sub)) == 0
     assert sp.simplify(Fn.subs(sub) - (w - k.e / (2 * J))) == 0
+
+
+# --- near the separatrix of the unstable upright (thin disk, b0 = 0, v0 = 0.5: omega^2 = -0.2)
+
+
+def _upright(eps, dps=16):
+    return Motion(Disk.thin(), MotionState("pi/2", eps, 0, "0.5"), dps=dps)
+
+
+def test_near_the_separatrix_the_saddle_is_found_and_mapped():
+    # the sinh map's centre and width: by the mirror symmetry of the planar disk the maximum of
+    # U is at pi/2; there E - U = J eps^2/2 (the start) and U'' = J omega^2 with the steady
+    # module's omega^2 = -0.2 (closed form, ball arithmetic): delta = eps/sqrt(0.2)
+    from heundisk import steady
+    from heundisk.motion.quadrature import _Nodes, _saddle
+
+    (st,) = steady.from_v0(Disk.thin(), "pi/2", "0.5", dps=20)
+    mo = _upright("0.001", dps=8)
+    tp = mo._turning()
+    (theta_s, delta), extra = _saddle(_Nodes(mo.pot, tp, 40))
+    with mpmath.workdps(30):
+        assert abs(theta_s - mpmath.pi / 2) <= 1e-25, theta_s
+        want = mpmath.mpf("0.001") / mpmath.sqrt(-st.omega2)
+    # U'' by a central difference of step 10^-10 at 40 digits: error ~ 1e-20; the secant
+    # stops within 10^-32 of pi/2 (the cubic term of U' is 0 by symmetry): 4x on 1e-20
+    assert _rel(delta, want) <= 4e-20, (delta, want)
+    assert extra >= 6, extra  # E - U(pi/2) ~ 1e-6 of U: six digits cancel
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("eps", ["0.01", "0.001"])
+def test_near_the_separatrix_the_motion_follows_the_integration(eps):
+    # regression: "did not converge ... with 4096 nodes" (0.001; 0.01 took 32 s of CPU); the
+    # time series (float64 path) and the quarter period against the Newton-Euler integration
+    mo = _upright(eps)
+    s = mo.summary()
+    assert s.kind == "nutation" and mo.nutation().saddle is not None
+    times = [s.period / 4, s.period * 3 / 8, s.period / 2]
+    ser = mo.at(times)
+    with mpmath.workdps(20):
+        f = trajectory(Disk.thin(), mpmath.pi / 2, eps, 0, "0.5")
+        ys = [f(t) for t in times]
+    # theta_max at a quarter period (the start at pi/2 is the middle of the rising half)
+    assert _rel(ys[0][0], s.theta_max) <= 4e-16, (ys[0][0], s.theta_max)
+    for i, y in enumerate(ys):
+        for col, k in (("theta", 0), ("phi", 1), ("psi", 2), ("x1", 6), ("x2", 7)):
+            # dps 16 of the size of the values over a period (|x| <= the path length)
+            err = abs(ser.columns[col][i] - y[k])
+            assert err <= 4e-16 * max(1, abs(s.delta_psi)), (col, i, ser.columns[col][i], y[k])
+
+
+@pytest.mark.slow
+def test_near_the_separatrix_the_period_grows_like_log_one_over_eps():
+    # T(eps) = (4/lambda) log(1/eps) + C + O(eps^2 log eps) with lambda = sqrt(-omega^2) =
+    # sqrt(0.2) (the linearisation at the saddle): the difference of two periods is known
+    T6, T9 = (_upright(e).summary().period for e in ("1e-6", "1e-9"))
+    with mpmath.workdps(30):
+        want = 4 / mpmath.sqrt(mpmath.mpf("0.2")) * mpmath.log(1000)
+    # O(eps^2 log eps) ~ 1e-11 at eps = 1e-6: 4x
+    assert abs((T9 - T6) - want) <= 4e-11 * want, (T9 - T6, want)

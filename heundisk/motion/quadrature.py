@@ -88,16 +88,20 @@ class Nutation:
     scale: dict[str, mpmath.mpf] = field(default_factory=dict)
     log: bool = False
     """The map of the tilt: θ = exp(m + h sin u) (True), else θ = m + h sin u."""
+    saddle: tuple | None = None
+    """(θs, δ) of the sinh map θ = θs + δ sinh(m + h sin u) near a separatrix, else None."""
 
     def tilt(self, u):
         """θ at the phase u."""
-        x = self.m + self.h * mpmath.sin(u)
-        return mpmath.exp(x) if self.log else x
+        return _from_x(self.m + self.h * mpmath.sin(u), self.log, self.saddle)
+
+    def dtheta_dx(self, u):
+        """dθ/dx at the phase u (x = m + h sin u)."""
+        return _dtheta_dx(self.m + self.h * mpmath.sin(u), self.log, self.saddle)
 
     def tilt_rate(self, u):
         """dθ/du at the phase u."""
-        d = self.h * mpmath.cos(u)
-        return d * self.tilt(u) if self.log else d
+        return self.h * mpmath.cos(u) * self.dtheta_dx(u)
 
     def phase(self, u):
         """φ̃(u): the antiderivative of b g (φ(u) = φ̃(u) − φ̃(u0))."""
@@ -110,6 +114,26 @@ class Nutation:
         w = self.series["w"]
         S = w.shifted_integral(u, kappa) - w.shifted_integral(self.u0, kappa)
         return -mpmath.expj(-self.phase(self.u0)) * S
+
+
+def _from_x(x, log: bool, saddle):
+    """θ of the variable x of the quadratures: x, exp(x) or θs + δ sinh(x)."""
+    if saddle is not None:
+        return saddle[0] + saddle[1] * mpmath.sinh(x)
+    return mpmath.exp(x) if log else x
+
+
+def _to_x(theta, log: bool, saddle):
+    """The inverse of :func:`_from_x`."""
+    if saddle is not None:
+        return mpmath.asinh((theta - saddle[0]) / saddle[1])
+    return mpmath.log(theta) if log else theta
+
+
+def _dtheta_dx(x, log: bool, saddle):
+    if saddle is not None:
+        return saddle[1] * mpmath.cosh(x)
+    return mpmath.exp(x) if log else 1
 
 
 def _work(dps: int, h) -> int:
@@ -127,17 +151,23 @@ def _work(dps: int, h) -> int:
 class _Nodes:
     """Samples of G, b, v0 at the nodes u = 2πj/N, kept across N (the rules are nested)."""
 
-    def __init__(self, pot: EffectivePotential, tp: TurningPoints, work: int):
+    def __init__(
+        self, pot: EffectivePotential, tp: TurningPoints, work: int, saddle: tuple | None = None
+    ):
         self.pot, self.tp, self.work = pot, tp, work
+        # near a separatrix (a maximum θs of U between the turning points, E − U(θs) small):
+        # F has a pair of zeros θs ± iδ next to the real axis; in x = asinh((θ − θs)/δ) they
+        # sit at Im x ≈ ±π/2 and F/(δ cosh x)² is smooth (the rule needs about log(1/δ) times
+        # the nodes of an ordinary nutation, not 1/δ)
+        self.saddle = saddle
         self.theta_min, self.theta_max = lo, hi = tp.bounds()
         # θ_min far below θ_max (a centrifugal barrier, b ~ q b2 ~ 4q/θ²): the singular point
         # θ = 0 lies within θ_min of the lower end, and the trapezoidal rule in u would need
         # about 1/√(θ_min/θ_max) nodes; in x = log θ it is at infinity (the nearest singularity
         # left is the other root of F, θ = −θ_min, at Im x = π)
-        self.log = lo * _LOG_RATIO < hi
+        self.log = saddle is None and lo * _LOG_RATIO < hi
         with mpmath.workdps(work):
-            if self.log:
-                lo, hi = mpmath.log(lo), mpmath.log(hi)
+            lo, hi = _to_x(lo, self.log, saddle), _to_x(hi, self.log, saddle)
             self.x_min, self.x_max = lo, hi
             self.m = (hi + lo) / 2
             self.h = (hi - lo) / 2
@@ -160,27 +190,32 @@ class _Nodes:
                     thetas.append(+self.theta_max)
                 else:
                     x = m + h * mpmath.sin(2 * mpmath.pi * f)
-                    thetas.append(mpmath.exp(x) if self.log else x)
+                    thetas.append(_from_x(x, self.log, self.saddle))
             if new:
                 s = self.pot.sample(thetas, self.work)
                 for idx, f in enumerate(new):
                     th = thetas[idx]
                     # G = F/((x − x_min)(x_max − x)) with x = θ or log θ: at the turning points
                     # its limit ∓U'(θ) (dθ/dx)/(J h), with dθ/dx = θ for the log map
-                    dth = th if self.log else 1
+                    if f == Fraction(-1, 4):
+                        dth = _dtheta_dx(self.x_min, self.log, self.saddle)
+                    elif f == Fraction(1, 4):
+                        dth = _dtheta_dx(self.x_max, self.log, self.saddle)
+                    else:
+                        x = m + h * mpmath.sin(2 * mpmath.pi * f)
+                        dth = _dtheta_dx(x, self.log, self.saddle)
                     if f == Fraction(-1, 4):
                         Gj = -s.dU[idx] * dth / (self.J * h)
                     elif f == Fraction(1, 4):
                         Gj = s.dU[idx] * dth / (self.J * h)
                     else:
                         F = 2 * (self.E - s.U[idx]) / self.J
-                        x = mpmath.log(th) if self.log else th
                         Gj = F / ((x - self.x_min) * (self.x_max - x))
                     if Gj <= 0:
                         raise PrecisionLossError(
                             "E - U changes sign between the turning points: they are not isolated"
                         )
-                    self.cache[f] = (th, Gj, s.b[idx], s.v0[idx])
+                    self.cache[f] = (th, Gj, s.b[idx], s.v0[idx], dth)
             out = []
             for j in range(n):
                 f = Fraction(j, n)
@@ -191,8 +226,8 @@ class _Nodes:
                     rep = Fraction(1, 2) - f
                 else:
                     rep = f - 1
-                th, Gj, b, v = self.cache[rep]
-                out.append((2 * mpmath.pi * f, th, Gj, b, v))
+                th, Gj, b, v, dth = self.cache[rep]
+                out.append((2 * mpmath.pi * f, th, Gj, b, v, dth))
         return out
 
 
@@ -202,9 +237,9 @@ def _level(nodes: _Nodes, n: int, forces: bool, floor_dps: int = 0) -> Nutation:
     pts = nodes.level(n)
     with mpmath.workdps(work):
         # dt/du = (dθ/dx)/√G: dθ/dx = θ for the log map
-        g = [(th if nodes.log else 1) / mpmath.sqrt(G) for _, th, G, _, _ in pts]
-        gb = [b * gj for gj, (_, _, _, b, _) in zip(g, pts, strict=True)]
-        gv = [v * gj for gj, (_, _, _, _, v) in zip(g, pts, strict=True)]
+        g = [dth / mpmath.sqrt(G) for _, _, G, _, _, dth in pts]
+        gb = [b * gj for gj, (_, _, _, b, _, _) in zip(g, pts, strict=True)]
+        gv = [v * gj for gj, (_, _, _, _, v, _) in zip(g, pts, strict=True)]
         sg, sgb, sgv = Periodic(g), Periodic(gb), Periodic(gv)
         kappa = sgb.mean.real
         # the periodic part p(u) of the phase at the nodes: inverse FFT of c_k/(ik)
@@ -224,10 +259,8 @@ def _level(nodes: _Nodes, n: int, forces: bool, floor_dps: int = 0) -> Nutation:
             cols = list(
                 zip(
                     *(
-                        contact_forces(
-                            pot, th, h * mpmath.cos(u) * (th if nodes.log else 1) / gj, b, v, work
-                        )
-                        for gj, (u, th, _, b, v) in zip(g, pts, strict=True)
+                        contact_forces(pot, th, h * mpmath.cos(u) * dth / gj, b, v, work)
+                        for gj, (u, th, _, b, v, dth) in zip(g, pts, strict=True)
                     ),
                     strict=True,
                 )
@@ -246,7 +279,7 @@ def _level(nodes: _Nodes, n: int, forces: bool, floor_dps: int = 0) -> Nutation:
             "displacement": path,
         }
         # the start: θ0 = m + h sin u0 on the branch of the sign of θ̇0
-        x0 = mpmath.log(tp.theta0) if nodes.log else tp.theta0
+        x0 = _to_x(tp.theta0, nodes.log, nodes.saddle)
         x = max(-1, min(1, (x0 - m) / h))
         u0 = mpmath.asin(x)
         if pot.theta_dot0 == 0:
@@ -281,6 +314,7 @@ def _level(nodes: _Nodes, n: int, forces: bool, floor_dps: int = 0) -> Nutation:
             series=series,
             scale=scale,
             log=nodes.log,
+            saddle=nodes.saddle,
         )
         nut.displacement = nut.contact(u0 + two_pi)
         if forces:
@@ -329,7 +363,12 @@ def nutation(pot: EffectivePotential, tp: TurningPoints, dps: int, *, guard: int
     digits = dps + guard
     lo, hi = tp.bounds()
     with mpmath.workdps(tp.digits):
-        nodes = _Nodes(pot, tp, _work(digits, (hi - lo) / 2))
+        work = _work(digits, (hi - lo) / 2)
+        nodes = _Nodes(pot, tp, work)
+    near = _saddle(nodes)
+    if near is not None:
+        saddle, extra = near
+        nodes = _Nodes(pot, tp, work + extra, saddle)
     prev = _level(nodes, _N_MIN, False)
     n = _N_MIN
     while n < _N_MAX:
@@ -358,6 +397,58 @@ def nutation(pot: EffectivePotential, tp: TurningPoints, dps: int, *, guard: int
     raise PrecisionLossError(_not_converged(nodes, dps))
 
 
+_DIP = mpmath.mpf("1e-2")  # the sinh map where G dips below 1e-2 of its largest value
+
+
+def _saddle(nodes: _Nodes) -> tuple | None:
+    """((θs, δ), extra digits) of a maximum of U between the turning points, or None.
+
+    On 64 nodes of the plain map: where G (∝ E − U over the distance to the turning points)
+    dips below 10^-2 of its largest value, θs is refined by the secant method on U' (U'' by a
+    central difference there), and δ = √(2(E − U(θs))/|U''(θs)|) is the distance of the complex pair of
+    zeros of E − U there. `extra` digits make up for the cancellation of E − U(θs) against U.
+    """
+    if nodes.log:
+        return None
+    pts = nodes.level(64)
+    with mpmath.workdps(nodes.work):
+        inner = [p for p in pts if nodes.theta_min < p[1] < nodes.theta_max]
+        top = max(p[2] for p in pts)
+        j = min(range(len(inner)), key=lambda i: inner[i][2])
+        if not inner or inner[j][2] > _DIP * top:
+            return None
+        pot, work, E = nodes.pot, nodes.work, nodes.E
+        x0 = inner[j][1]
+        step = (nodes.theta_max - nodes.theta_min) / 64
+        x1 = x0 + step / 8
+        f0, f1 = (pot.sample([x], work).dU[0] for x in (x0, x1))
+        slope = mpmath.mpf(0)
+        for _ in range(60):
+            if f1 == f0:
+                break
+            slope = (f1 - f0) / (x1 - x0)
+            x0, f0 = x1, f1
+            x1 = x1 - f1 / slope
+            if not nodes.theta_min < x1 < nodes.theta_max:
+                return None
+            f1 = pot.sample([x1], work).dU[0]
+            if abs(x1 - x0) < mpmath.mpf(10) ** (8 - work) * abs(x1):
+                break
+        # U'' by a central difference about θs (the secant's slope may span a wide step)
+        eta = mpmath.mpf(10) ** -(work // 4) * max(1, abs(x1))
+        d = pot.sample([x1 - eta, x1 + eta], work).dU
+        slope = (d[1] - d[0]) / (2 * eta)
+        U = pot.sample([x1], work).U[0]
+        gap = E - U
+        if slope >= 0 or gap <= mpmath.mpf(10) ** (4 - work) * (abs(E) + abs(U)):
+            # a minimum of U, or E at the saddle's value to the working precision (the
+            # separatrix itself: an infinite period)
+            return None
+        delta = mpmath.sqrt(2 * gap / -slope)
+        extra = max(0, math.ceil(float(mpmath.log10((abs(E) + abs(U)) / gap))))
+        return (x1, delta), extra
+
+
 def _not_converged(nodes: _Nodes, dps: int) -> str:
     """Why the rules did not agree by 4096 nodes, as measured on the samples.
 
@@ -366,7 +457,7 @@ def _not_converged(nodes: _Nodes, dps: int) -> str:
     unstable steady motion: a separatrix); the trapezoidal rule in u then converges like
     exp(−N√(G_min/G_max)) (about), the period grows like log(G_max/G_min).
     """
-    Gs = [G for _, G, _, _ in nodes.cache.values()]
+    Gs = [x[1] for x in nodes.cache.values()]
     with mpmath.workdps(15):
         ratio = min(Gs) / max(Gs)
         th = min(nodes.cache.values(), key=lambda x: x[1])[0]

@@ -131,6 +131,16 @@ class Periodic:
                 coeffs.append(c / (1j * q))
         return out + self._laurent(coeffs, u, kappa)
 
+    def resonant(self, kappa, tol=1e-12):
+        """The sum of the c_k with |k + κ| < `tol`: the part of f(u) e^{iκu} that is constant.
+
+        Its antiderivative is that sum times u, which :meth:`coefficients_np` leaves out of
+        the ``shifted_integral`` coefficients (a caller adds it; mpmath's
+        :meth:`shifted_integral` includes it).
+        """
+        K = self.K
+        return mpmath.fsum(c for k, c in enumerate(self.c) if abs(k - K + kappa) < tol)
+
     def coefficients_np(self, dtype, kind: str = "value", kappa=0):
         """Coefficients as a numpy complex array of the given real dtype (cached).
 

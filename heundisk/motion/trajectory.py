@@ -555,11 +555,7 @@ class Motion:
         # θ̇ = h cos u / g(u) is known to dps digits of its largest value, not of itself: next to
         # a turning point (cos u -> 0, e.g. t = 0 when θ̇0 = 0) the rest is rounding, and 0
         peak = max(
-            abs(
-                nut.h
-                * (nut.tilt(k * mpmath.pi / 8) if nut.log else 1)
-                / sg.value(k * mpmath.pi / 8).real
-            )
+            abs(nut.h * nut.dtheta_dx(k * mpmath.pi / 8) / sg.value(k * mpmath.pi / 8).real)
             for k in range(16)
         )
         floor = peak * mpmath.mpf(10) ** -self.dps
@@ -648,6 +644,10 @@ class Motion:
         if nut.log:  # θ = exp(m + h sin u)
             theta = np.exp(theta)
             thd = thd * theta
+        elif nut.saddle is not None:  # θ = θs + δ sinh(m + h sin u), near a separatrix
+            ts, dl = (_to_np(x, dtype) for x in nut.saddle)
+            thd = thd * dl * np.cosh(theta)
+            theta = ts + dl * np.sinh(theta)
         bd = horner_np(sgb.coefficients_np(dtype, "value"), u, K).real / gu
         vd = horner_np(sgv.coefficients_np(dtype, "value"), u, K).real / gu
         U0 = np.array([u0], dtype=dtype)
@@ -656,6 +656,12 @@ class Motion:
         ps = k_v * (u - u0) + (horner_np(Pv, u, K).real - horner_np(Pv, U0, K).real[0])
         S = horner_np(Sw, u, K, kappa_np := _to_np(kappa, dtype))
         S0 = horner_np(Sw, U0, K, kappa_np)[0]
+        # a term with k + κ = 0 (κ an integer, e.g. Δφ = 0) integrates to c u, not a wave
+        res = mpmath.mpc(sw.resonant(kappa))
+        if res != 0:
+            c_res = _to_np(res.real, dtype) + 1j * _to_np(res.imag, dtype)
+            S = S + c_res * u
+            S0 = S0 + c_res * U0[0]
         ph0 = _to_np(nut.phase(nut.u0), dtype)
         z = -np.exp(-1j * ph0) * (S - S0)
         Nn = horner_np(cN, u, K).real
