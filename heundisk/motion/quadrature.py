@@ -405,8 +405,9 @@ def _saddle(nodes: _Nodes) -> tuple | None:
 
     On 64 nodes of the plain map: where G (∝ E − U over the distance to the turning points)
     dips below 10^-2 of its largest value, θs is refined by the secant method on U' (U'' by a
-    central difference there), and δ = √(2(E − U(θs))/|U''(θs)|) is the distance of the complex pair of
-    zeros of E − U there. `extra` digits make up for the cancellation of E − U(θs) against U.
+    central difference there), and δ = √(2(E − U(θs))/|U''(θs)|) is the distance of the complex
+    pair of zeros of E − U there. `extra` digits make up for the cancellation of E − U(θs)
+    against U.
     """
     if nodes.log:
         return None
