@@ -482,3 +482,29 @@ def test_near_the_separatrix_the_period_grows_like_log_one_over_eps():
         want = 4 / mpmath.sqrt(mpmath.mpf("0.2")) * mpmath.log(1000)
     # O(eps^2 log eps) ~ 1e-11 at eps = 1e-6: 4x
     assert abs((T9 - T6) - want) <= 4e-11 * want, (T9 - T6, want)
+
+
+# --- the precision range of heundisk motion (the quadratures' 4096 nodes)
+
+
+def test_a_failure_to_converge_names_the_range():
+    # the message of an ordinary nutation that runs out of nodes states the documented range
+    from heundisk.motion.quadrature import _N_MAX, _not_converged
+
+    class Plain:  # the samples of an ordinary nutation: G of one size
+        def __init__(self):
+            self.cache = {k: (1, mpmath.mpf(1 + k / 10), 0, 0, 1) for k in range(8)}
+
+    nodes = Plain()
+    text = _not_converged(nodes, 3000)
+    assert f"3000 digits with {_N_MAX} nodes" in text and "--dps up to about 800" in text
+    nodes.cache[3] = (mpmath.mpf("1.57"), mpmath.mpf("1e-9"), 0, 0, 1)
+    assert "separatrix" in _not_converged(nodes, 16)
+
+
+@pytest.mark.slow
+def test_the_nodes_per_digit_of_the_documented_range():
+    # README and --dps help: about 5 nodes per digit on the README's state, so 4096 nodes reach
+    # about 800 digits; measured at 100 digits (512 nodes), a power of two above 5 per digit
+    mo = Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "-1/3", "-2"), dps=100)
+    assert mo.nutation().nodes <= 8 * 100, mo.nutation().nodes

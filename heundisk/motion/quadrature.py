@@ -23,6 +23,14 @@ whose antiderivatives are t(u), φ(u), ψ(u) in closed form, and the contact poi
 :math:`e^{i(k+\kappa)u}` with κ = Δφ/2π. At the nodes u = ±π/2 (the turning points) G is the
 limit :math:`\pm U'(\theta)/(J h)`.
 
+Near a separatrix (a maximum θs of U between the turning points with E − U(θs) small, e.g. a
+wobble through the unstable upright) E − U has a pair of complex zeros θs ± iδ next to the real
+axis and g(u) a near-singularity there: the rule would need about 1/δ nodes. Where G dips
+below 10⁻² of its largest value the map is θ = θs + δ sinh(m + h sin u) instead (θs by the
+secant method on U', δ = √(2(E − U(θs))/|U''(θs)|)): the zeros move to Im x ≈ ±π/2 and the
+nodes grow like log(1/δ) (the period grows like log(1/δ) too). A barrier (θ_max > 20 θ_min)
+uses x = log θ.
+
 Error estimate: every quantity is computed with N and N/2 nodes (nested rules: the samples of
 N/2 are reused, all at one working precision; N doubling from 16 to 4096); the result is
 accepted when the two agree to 10^-(dps+2) of its size and that difference is reported as the

@@ -51,6 +51,11 @@ class MotionSummary:
     end (``reaches_upright``, ``falls_flat``) the turning point behind θ0 is given only when the
     tilt first moves towards it (θ̇0 pointing away from the end, or θ̇0 = 0 there); a disk that
     goes straight to the end never visits it, and it is None (an empty cell).
+
+    For ``falls_flat`` towards θ = 0 (b ≡ 0) ``normal_force_min`` and ``friction_ratio_max``
+    include the θ → 0 limit of the forces in closed form (:meth:`Motion._flat_limit`): the
+    ratio grows towards the face, and its supremum is that limit (*checked*: the sampled path
+    ends below it; not proven for every disk).
     """
 
     kind: str
@@ -179,7 +184,8 @@ class Motion:
 
         The forces are reported for every kind, along the part of the motion computed: the
         period (nutation), the state (steady), the way to θ = π/2 (reaches_upright) or to
-        within 10^-8 of the end (falls_flat). N < 0 anywhere there sets ``lifts_off``.
+        within 10^-8 of the end and, towards θ = 0, the limit there (falls_flat). N < 0
+        anywhere there sets ``lifts_off``.
         """
         from .forces import floor, floor_ratio, path_size
         from .quadrature import path_to_end

@@ -1,8 +1,10 @@
 r"""Turning points of the tilt: the roots of E − U(θ) that bracket θ0, and the kind of motion.
 
 The tilt moves where :math:`E - U(\theta) \ge 0`. Starting from θ0 the search walks away on
-each side on a grid that is geometric in the distance to θ0 (from 10⁻¹² to the end of the
-domain, two nodes per octave, all in one batched evaluation) and stops at the first node where
+each side on a grid that is geometric in the distance to θ0 (from 10⁻¹² min(1, θ0) to the end
+of the domain, 10⁻⁸ or θ0/2 below, two nodes per octave, all in one batched evaluation; below
+θ0 = 10⁻⁸ at 4 log10(2/θ0) more digits, the terms of U growing like θ⁻⁴ against E − U with a
+centrifugal barrier) and stops at the first node where
 E − U is negative by more than its error bound (b and v0 come certified from
 :func:`heundisk.solve`; the rounding of U computed from them is bounded by an *estimate*,
 10^(3-work) times the size of the terms of E and U). Such a sign change shows a root in the
@@ -11,6 +13,12 @@ refined by Newton's method on E − U with U' = −Jθ̈ (safeguarded by bisecti
 doubling with each step, to ``digits`` digits. The quadratures need about twice the digits
 of their result (an endpoint error ε changes them by about √ε), see
 :mod:`heundisk.motion.quadrature`.
+
+A nearly steady state (θ̇0 = 0, U'(θ0) small: a steady state rounded, or a huge spin whose
+gyroscopic stiffness makes U'' large) has its other turning point closer to θ0 than the
+scan's first node: it is placed from U'/U'' at θ0 (θ0 − 2U'/U''), its bracket certified at
+2 log10(1/amplitude) more digits, and the roots carry log10(θ0/amplitude) more digits, so that
+the amplitude itself has ``digits`` digits (the period tends to 2π/ω of the steady motion).
 
 Kinds (:data:`KINDS`):
 
