@@ -324,9 +324,17 @@ def test_a_rounded_steady_state_is_its_small_nutation():
 # --- huge spin and tilts below 1e-8 (issue 20: refused, "no certified positive value ...")
 
 
-def test_a_huge_spin_is_a_fast_tiny_nutation():
+def test_a_huge_spin_has_two_turning_points():
     # regression: refused; the gyroscopic stiffness (U'' ~ 3e12) puts the other turning point
-    # 2.7e-13 from theta0, inside the scan's first step
+    # 2.7e-13 from theta0, inside the scan's first step (the fast sibling of the next test)
+    tp = Motion(Disk.euler_toy(), MotionState("1.0", 0, 0, "1e6"), dps=8)._turning()
+    assert tp.kind == "nutation" and tp.theta_max == 1, tp
+    assert 1e-13 < 1 - tp.theta_min < 1e-12, tp.theta_min
+
+
+@pytest.mark.slow
+def test_a_huge_spin_is_a_fast_tiny_nutation():
+    # the period, the amplitude and the advances against the Newton-Euler integration (~7 s)
     disk = Disk.euler_toy()
     s = Motion(disk, MotionState("1.0", 0, 0, "1e6"), dps=16).summary()
     assert s.kind == "nutation"
