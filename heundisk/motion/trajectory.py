@@ -28,7 +28,7 @@ from ..errors import MotionKindError, ParameterError, PrecisionLossError
 from ..parameters import Disk
 from ..state import InitialState
 from .potential import EffectivePotential, read_theta0
-from .quadrature import Nutation, nutation, time_to_end
+from .quadrature import Nutation, _bounce, nutation, time_to_end
 from .series import horner_np
 from .turning_points import turning_points
 
@@ -46,6 +46,16 @@ class MotionSummary:
     ``lifts_off`` is True when the normal force becomes negative somewhere: the rolling model does
     not hold there (the disk would leave the table). ``errors`` holds the estimated absolute
     errors of the quadratures.
+
+    ``theta_min`` and ``theta_max`` are turning points the motion visits: for the kinds that
+    end (``reaches_upright``, ``falls_flat``) the turning point behind θ0 is given only when the
+    tilt first moves towards it (θ̇0 pointing away from the end, or θ̇0 = 0 there); a disk that
+    goes straight to the end never visits it, and it is None (an empty cell).
+
+    For ``falls_flat`` towards θ = 0 (b ≡ 0) ``normal_force_min`` and ``friction_ratio_max``
+    include the θ → 0 limit of the forces in closed form (:meth:`Motion._flat_limit`): the
+    ratio grows towards the face, and its supremum is that limit (*checked*: the sampled path
+    ends below it; not proven for every disk).
     """
 
     kind: str
@@ -174,7 +184,8 @@ class Motion:
 
         The forces are reported for every kind, along the part of the motion computed: the
         period (nutation), the state (steady), the way to θ = π/2 (reaches_upright) or to
-        within 10^-8 of the end (falls_flat). N < 0 anywhere there sets ``lifts_off``.
+        within 10^-8 of the end and, towards θ = 0, the limit there (falls_flat). N < 0
+        anywhere there sets ``lifts_off``.
         """
         from .forces import floor, floor_ratio, path_size
         from .quadrature import path_to_end
@@ -204,6 +215,10 @@ class Motion:
                 )
             )
             out["theta_min"], out["theta_max"] = tp.theta_min, tp.theta_max
+            if tp.theta_end is not None and _bounce(self.pot, tp) is None:
+                # the turning point behind θ0 (away from the end) is one of the orbit, not of
+                # the motion: the disk goes straight to the end and never visits it
+                out["theta_min" if tp.upward else "theta_max"] = None
             errors = {}
             nut = self.nutation()
             if nut is not None:
@@ -239,6 +254,12 @@ class Motion:
                 if tp.theta_end == 0:
                     out["time_to_flat"] = time_to_end(self.pot, tp, dps, guard=2)[0] / s
                 N, ratio = self._forces_along(states)
+                if tp.theta_end == 0:
+                    # the path stops 10^-8 short of θ = 0, where the extremes lie: the θ -> 0
+                    # limit in closed form joins them (the supremum, not a sampled maximum)
+                    N0, r0 = self._flat_limit(tp)
+                    N = min(N, N0)
+                    ratio = None if N <= 0 else max(r0, ratio if ratio is not None else r0)
                 N = floor(N, path_size(self.pot, states, self._work), dps)
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
@@ -251,6 +272,31 @@ class Motion:
             )
         self._summary = summary
         return summary
+
+    def notes(self) -> list[str]:
+        """Remarks on the validity of the result (empty for most motions), one sentence each.
+
+        A thick disk (e > 0) at θ = π/2 touches the table with both rims. A nutation whose
+        θ_max is exactly π/2 (a start there at rest with θ̈ < 0), or a steady motion at π/2,
+        grazes that contact: the one-rim model is followed as if the second rim were not there
+        (numerically right for the model, but a real disk may bounce on its other rim).
+
+        Examples
+        --------
+        >>> from heundisk import InitialState
+        >>> Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0)).notes()
+        []
+        """
+        tp = self._turning()
+        if self.disk.e == 0 or tp.kind not in ("nutation", "steady") or tp.theta_max is None:
+            return []
+        with mpmath.workdps(tp.digits):
+            if tp.theta_max != mpmath.pi / 2:
+                return []
+        return [
+            "theta_max = pi/2: both rims of the thick disk touch the table there (a grazing "
+            "contact); the motion is that of the one-rim rolling model"
+        ]
 
     def _forces_along(self, pieces):
         from .forces import contact_forces, extremum_along
@@ -277,6 +323,29 @@ class Motion:
             if low <= 0:
                 return low, None
             return low, max(extremum_along(ratio, pieces, state, self.dps, 1))
+
+    def _flat_limit(self, tp):
+        r"""(N, |F_h|/N) as θ -> 0 of a disk that falls flat (b ≡ 0: b0 = v00 = 0, q = 0).
+
+        With φ̇ = ψ̇ = 0 the forces of :mod:`heundisk.equations.forces` at θ = 0 are, in closed
+        form (derived with sympy; tests/test_motion_edges.py re-derives them),
+
+        .. math::
+
+            N_0 = \frac{4\alpha + e^2}{4J} - \frac{e\,w}{2}, \qquad F_u = 0, \qquad
+            F_{n,0} = w - \frac{e}{2J}, \qquad w = \dot\theta^2(0) = \frac{2(E - U(0))}{J},
+
+        with U(0) = e/2 (the centre's height on the face). The ratio is None where N0 ≤ 0.
+        """
+        if self.state.b0 != 0 or self.state.v0 != 0:
+            # q = 0 is decided exactly only for b ≡ 0 (EffectivePotential.barrier)
+            raise PrecisionLossError("the limit theta -> 0 of the forces needs b0 = v0 = 0")
+        with mpmath.workdps(self._work):
+            a, _, e, J = self.pot.constants(self._work)
+            w = 2 * (self.pot.energy(self._work) - e / 2) / J
+            N0 = (4 * a + e * e) / (4 * J) - e * w / 2
+            F0 = w - e / (2 * J)
+            return N0, (abs(F0) / N0 if N0 > 0 else None)
 
     def _steady_forces(self):
         from .forces import contact_forces
@@ -492,11 +561,7 @@ class Motion:
         # θ̇ = h cos u / g(u) is known to dps digits of its largest value, not of itself: next to
         # a turning point (cos u -> 0, e.g. t = 0 when θ̇0 = 0) the rest is rounding, and 0
         peak = max(
-            abs(
-                nut.h
-                * (nut.tilt(k * mpmath.pi / 8) if nut.log else 1)
-                / sg.value(k * mpmath.pi / 8).real
-            )
+            abs(nut.h * nut.dtheta_dx(k * mpmath.pi / 8) / sg.value(k * mpmath.pi / 8).real)
             for k in range(16)
         )
         floor = peak * mpmath.mpf(10) ** -self.dps
@@ -585,6 +650,10 @@ class Motion:
         if nut.log:  # θ = exp(m + h sin u)
             theta = np.exp(theta)
             thd = thd * theta
+        elif nut.saddle is not None:  # θ = θs + δ sinh(m + h sin u), near a separatrix
+            ts, dl = (_to_np(x, dtype) for x in nut.saddle)
+            thd = thd * dl * np.cosh(theta)
+            theta = ts + dl * np.sinh(theta)
         bd = horner_np(sgb.coefficients_np(dtype, "value"), u, K).real / gu
         vd = horner_np(sgv.coefficients_np(dtype, "value"), u, K).real / gu
         U0 = np.array([u0], dtype=dtype)
@@ -593,6 +662,12 @@ class Motion:
         ps = k_v * (u - u0) + (horner_np(Pv, u, K).real - horner_np(Pv, U0, K).real[0])
         S = horner_np(Sw, u, K, kappa_np := _to_np(kappa, dtype))
         S0 = horner_np(Sw, U0, K, kappa_np)[0]
+        # a term with k + κ = 0 (κ an integer, e.g. Δφ = 0) integrates to c u, not a wave
+        res = mpmath.mpc(sw.resonant(kappa))
+        if res != 0:
+            c_res = _to_np(res.real, dtype) + 1j * _to_np(res.imag, dtype)
+            S = S + c_res * u
+            S0 = S0 + c_res * U0[0]
         ph0 = _to_np(nut.phase(nut.u0), dtype)
         z = -np.exp(-1j * ph0) * (S - S0)
         Nn = horner_np(cN, u, K).real
