@@ -10,7 +10,7 @@ BIN    := $(VENV)/bin
 KEY    := $(shell cat pyproject.toml constraints.txt | sha256sum | cut -c1-16)
 STAMP  := $(VENV)/.installed-$(KEY)
 
-.PHONY: setup demo test test-portable test-slow test-all lint bench figures paper-check docs clean
+.PHONY: setup demo test test-portable test-slow test-all lint bench bench-peer figures paper-check docs clean
 
 setup: $(STAMP)
 
@@ -59,6 +59,12 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_issue13.py --readme
 	$(BIN)/python benchmarks/bench_frobenius.py
 	$(BIN)/python benchmarks/bench_motion.py
+	$(BIN)/python benchmarks/bench_heun_peer.py --optional
+
+# heundisk's Hl against Motygin's Octave HeunL in one run: HEUN_PEER_DIR=checkout make bench-peer
+# (benchmarks/install_peer.sh installs Octave; the GPL peer is never shipped or imported)
+bench-peer: $(STAMP)
+	$(BIN)/python benchmarks/bench_heun_peer.py
 
 figures: $(STAMP)
 	$(BIN)/python scripts/make_figures.py

@@ -76,7 +76,12 @@ class Exact:
         return acb(re, arb(fmpq(self.im.numerator, self.im.denominator)))
 
     def __complex__(self) -> complex:
-        return complex(float(self.re), float(self.im))
+        # cached: the path planner asks for the float of the same point many times
+        c = self.__dict__.get("_complex")
+        if c is None:
+            c = complex(float(self.re), float(self.im))
+            object.__setattr__(self, "_complex", c)
+        return c
 
     def mp(self) -> mpmath.mpf | mpmath.mpc:
         """The number at the current mpmath precision (rounded once per part)."""
@@ -229,7 +234,13 @@ class HeunEquation:
 
     def on_cut(self, z: Exact) -> bool:
         """Whether z lies on a cut: z = t·1 or z = t·a with real t >= 1 (decided exactly)."""
+        zf = complex(z)
         for p in (Exact(Fraction(1)), self.a):
+            pf = complex(p)
+            wf = zf * pf.conjugate()
+            # floats decide when z is clearly off the line through p (relative error ~1e-16)
+            if abs(wf.imag) > 1e-9 * abs(zf) * abs(pf):
+                continue
             w = z * p.conj()  # z / p times |p|^2
             if w.im == 0 and w.re >= p.abs2():
                 return True
