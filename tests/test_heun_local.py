@@ -60,7 +60,8 @@ def test_real_solution_is_real():
 
 @pytest.mark.parametrize(
     "gamma, z, name",
-    [("1", "0.5", "gamma"), ("-2", "0.5", "gamma"), ("0.4", "-0.5", "z"), ("0.4", "0", "z")],
+    # an integer gamma is allowed now (the logarithmic case, tests/test_heun_logarithmic.py)
+    [("1", "-0.5", "z"), ("-2", "1.5", "z"), ("0.4", "-0.5", "z"), ("0.4", "0", "z")],
 )
 def test_bad_input(gamma, z, name):
     pars = list(REAL)

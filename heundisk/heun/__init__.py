@@ -15,6 +15,8 @@ mpf('1.0')
 
 from __future__ import annotations
 
+from .connection import connection_matrix
 from .function import heung, heung_path
+from .local import second_solution, second_solution_path
 
-__all__ = ["heung", "heung_path"]
+__all__ = ["connection_matrix", "heung", "heung_path", "second_solution", "second_solution_path"]
