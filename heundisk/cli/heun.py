@@ -6,6 +6,7 @@ The computation (heundisk.heun, which pulls in flint) is imported inside the han
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from ..errors import ParameterError
 from ..output import json_cell, json_document, render
@@ -48,8 +49,28 @@ def add(sub: argparse._SubParsersAction) -> None:
         p.add_argument(
             f"--{name}", required=True, help=f"{name}: a real or complex number (0.3, 1/3, 1+2j)"
         )
-    p.add_argument("--z", required=True, help="comma-separated points, e.g. 0.5,1.5+1e-12j,-3")
-    p.add_argument("--derivative", action="store_true", help="add the column derivative dHl/dz")
+    where = p.add_mutually_exclusive_group(required=True)
+    where.add_argument("--z", help="comma-separated points, e.g. 0.5,1.5+1e-12j,-3")
+    where.add_argument(
+        "--path",
+        help="comma-separated vertices of a polygon from 0 (e.g. 0.5,1+0.5j,1.5,1-0.5j,0.5): "
+        "one row per vertex, the solution continued along the polygon up to it (any branch: "
+        "the path may wind around 0, 1 and a)",
+    )
+    where.add_argument(
+        "--connection",
+        action="store_true",
+        help="print the connection matrix C (y_j = C_1j u_1 + C_2j u_2) between the Frobenius "
+        "bases y_1 = Hl, y_2 at 0 and u_1, u_2 at 1 (gamma, delta not integers)",
+    )
+    p.add_argument(
+        "--solution",
+        choices=("first", "second"),
+        default="first",
+        help="first: Hl (default); second: the second solution at 0, z^(1-gamma) Hl(...) or, "
+        "for an integer gamma, the logarithmic one (docs/heun.md)",
+    )
+    p.add_argument("--derivative", action="store_true", help="add the column derivative d/dz")
     p.add_argument("--dps", type=int, default=16, help="significant digits, all proven (16)")
     add_output_options(p, "csv, json, markdown (default: from the --output extension, else csv)")
     p.set_defaults(handler=run)
@@ -83,6 +104,8 @@ def _renamed(exc: ParameterError) -> ParameterError:
     name = exc.name
     if name.startswith("z"):
         name = "--z" + name[1:]
+    elif name.startswith("path"):
+        name = "--path" + name[4:]
     return ParameterError(_OPTIONS.get(name, name), exc.value, exc.allowed)
 
 
@@ -94,34 +117,57 @@ def run(args: argparse.Namespace) -> int:
         raise _renamed(exc) from None
 
 
+_FUNCTIONS = {
+    "first": "Hl(a, q; alpha, beta, gamma, delta; z), DLMF 31.3.1",
+    "second": "the second solution at 0: z^(1-gamma) Hl(a, (a delta + epsilon)(1 - gamma) + q; "
+    "alpha + 1 - gamma, beta + 1 - gamma, 2 - gamma, delta; z), DLMF 31.3.2; for gamma = 1, "
+    "2, ... kappa Hl log z + z^(1-gamma) (1 + ...) (docs/heun.md)",
+}
+_BRANCHES = {
+    "first": "principal: continuation along [0, z]; cuts [1, inf) and a*[1, inf)",
+    "second": "principal: Log z and continuation along [0, z]; cuts (-inf, 0] (none for gamma "
+    "= 0, -1, ...), [1, inf) and a*[1, inf)",
+}
+
+
+def _points(text: str, option: str) -> list[str]:
+    pts = [z.strip() for z in text.split(",")]
+    if not pts or any(not z for z in pts):
+        raise ParameterError(option, repr(text), "a comma-separated list of numbers")
+    return pts
+
+
 def _heun(args: argparse.Namespace) -> int:
     from .. import __version__
     from ..core.numbers import check_dps
-    from ..heun import heung
 
     dps = check_dps(args.dps, "--dps")
     fmt = output_format(args, "csv")
-    zs = [z.strip() for z in args.z.split(",")]
-    if not zs or any(not z for z in zs):
-        raise ParameterError("--z", repr(args.z), "a comma-separated list of numbers")
-    pars = (args.a, args.q, args.alpha, args.beta, args.gamma, args.delta)
-    values = heung(*pars, zs, dps=dps)
+    pars: Pars = (args.a, args.q, args.alpha, args.beta, args.gamma, args.delta)
+    meta: dict[str, object] = {
+        "version": __version__,
+        "function": _FUNCTIONS[args.solution],
+        "parameters": dict(zip(("a", "q", "alpha", "beta", "gamma", "delta"), pars, strict=True)),
+        "branch": _BRANCHES[args.solution],
+        "dps": dps,
+        "guarantee": "proven",
+    }
+    if args.connection:
+        return _connection(args, pars, dps, fmt, meta)
+    if args.path is not None:
+        zs = _points(args.path, "--path")
+        meta["branch"] = "continued from 0 along the polygon 0, " + ", ".join(zs)
+        values, derivs = _along_path(args, pars, zs, dps)
+    else:
+        zs = _points(args.z, "--z")
+        values, derivs = _at_points(args, pars, zs, dps)
     rows = []
-    derivs = heung(*pars, zs, 1, dps=dps) if args.derivative else None
     for i, z in enumerate(zs):
         row = [z, format_number(values[i], dps)]
         if derivs is not None:
             row.append(format_number(derivs[i], dps))
         rows.append(row)
     columns = ["z", "value"] + (["derivative"] if args.derivative else [])
-    meta = {
-        "version": __version__,
-        "function": "Hl(a, q; alpha, beta, gamma, delta; z), DLMF 31.3.1",
-        "parameters": dict(zip(("a", "q", "alpha", "beta", "gamma", "delta"), pars, strict=True)),
-        "branch": "principal: continuation along [0, z]; cuts [1, inf) and a*[1, inf)",
-        "dps": dps,
-        "guarantee": "proven",
-    }
     if fmt == "json":
         meta["complex"] = 'a column with a complex value holds {"re": x, "im": y} in every row'
         series = {"value": values} | ({"derivative": derivs} if derivs is not None else {})
@@ -133,6 +179,69 @@ def _heun(args: argparse.Namespace) -> int:
         write_output(args, json_document(meta, "rows", payload))
         return 0
     write_output(args, render(columns, rows, fmt, meta))
+    return 0
+
+
+Pars = tuple[str, str, str, str, str, str]
+Values = tuple[list[Any], list[Any] | None]
+
+
+def _at_points(args: argparse.Namespace, pars: Pars, zs: list[str], dps: int) -> Values:
+    """Values (and derivatives) at every z, on the principal branch."""
+    from ..heun import heung, second_solution
+
+    if args.solution == "first":
+        return heung(*pars, zs, dps=dps), heung(*pars, zs, 1, dps=dps) if args.derivative else None
+    values: list[Any] = []
+    derivs: list[Any] | None = [] if args.derivative else None
+    for i, z in enumerate(zs):
+        try:
+            values.append(second_solution(*pars, z, dps=dps))
+            if derivs is not None:
+                derivs.append(second_solution(*pars, z, 1, dps=dps))
+        except ParameterError as exc:
+            if exc.name == "z":  # name the point as heung does: --z[i]
+                raise ParameterError(f"z[{i}]", exc.value, exc.allowed) from None
+            raise
+    return values, derivs
+
+
+def _along_path(args: argparse.Namespace, pars: Pars, zs: list[str], dps: int) -> Values:
+    """At each vertex, the solution continued along the polygon 0, zs[0], ..., up to it."""
+    from ..heun import heung_path, second_solution_path
+
+    fn = heung_path if args.solution == "first" else second_solution_path
+    values = [fn(*pars, zs[: i + 1], dps=dps) for i in range(len(zs))]
+    derivs = None
+    if args.derivative:
+        derivs = [fn(*pars, zs[: i + 1], 1, dps=dps) for i in range(len(zs))]
+    return values, derivs
+
+
+def _connection(
+    args: argparse.Namespace, pars: Pars, dps: int, fmt: str, meta: dict[str, object]
+) -> int:
+    """The 2 x 2 connection matrix: rows u1, u2 (the basis at 1), columns y1, y2 (at 0)."""
+    from ..heun import connection_matrix
+
+    if args.derivative or args.solution != "first":
+        given = "--derivative" if args.derivative else f"--solution {args.solution}"
+        raise ParameterError("--connection", f"with {given}", "neither --derivative nor --solution")
+    C = connection_matrix(*pars, dps=dps)
+    meta["function"] = (
+        "connection matrix C: y_j = C_1j u_1 + C_2j u_2 on (0, 1); y_1 = Hl, "
+        "y_2 = z^(1-gamma) Hl(...) at 0; u_1 = Hl(1-a, alpha beta - q; alpha, beta, delta, "
+        "gamma; 1-z), u_2 = (1-z)^(1-delta) Hl(...; 1-z) at 1 (heundisk.heun.connection)"
+    )
+    meta["branch"] = "principal powers on (0, 1)"
+    names = ("u1", "u2")
+    if fmt == "json":
+        cols = [_json_column([C[0][j], C[1][j]], dps) for j in range(2)]
+        payload = [{"row": names[i], "y1": cols[0][i], "y2": cols[1][i]} for i in range(2)]
+        write_output(args, json_document(meta, "rows", payload))
+        return 0
+    rows = [[names[i], format_number(C[i][0], dps), format_number(C[i][1], dps)] for i in range(2)]
+    write_output(args, render(["row", "y1", "y2"], rows, fmt, meta))
     return 0
 
 
