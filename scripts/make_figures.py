@@ -26,3 +26,5 @@ steady = [sys.executable, "-m", "heundisk", "plot", "steady", "--out", str(DOCS 
 subprocess.run(steady, check=True)
 motion = [sys.executable, "-m", "heundisk", "plot", "motion", "--out", str(DOCS / "motion.png")]
 subprocess.run([*motion, "--periods", "4"], check=True)
+heun = [sys.executable, str(Path(__file__).parent / "heun_figure.py"), str(DOCS)]
+subprocess.run(heun, check=True)  # docs/heun.png
