@@ -241,3 +241,9 @@ def test_bad_input(pars, z, name):
     with pytest.raises(ParameterError) as info:
         second_solution(*pars, z)
     assert info.value.name == name
+
+
+def test_a_path_through_zero_is_refused():
+    with pytest.raises(ParameterError) as info:
+        second_solution_path(*_with_gamma(REAL, 2), ["0.5", "-0.5"])
+    assert info.value.name == "path"

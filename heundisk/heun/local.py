@@ -86,7 +86,7 @@ from ..core.balls import bits_for, working_precision
 from ..core.majorants import tail_bounds, terms_for
 from ..core.numbers import check_dps
 from ..errors import ParameterError, PrecisionLossError
-from .continuation import Continuation, State, plan_leg
+from .continuation import Continuation, State, on_segment, plan_leg
 from .equation import Exact, HeunEquation, exact_complex
 from .function import _certified, _to_mp
 from .series import (
@@ -433,6 +433,11 @@ def second_solution_path(
         for s in eq.singular_points:
             if p == s:
                 raise ParameterError(f"path[{i}]", str(p), "a point other than 0, 1 and a")
+        # y2 is singular at 0 (a pole, or a branch point): no leg after the first may cross it
+        if i and on_segment(_ZERO, pts[i - 1], p):
+            raise ParameterError(
+                "path", f"a leg from {pts[i - 1]} to {p}", "legs that avoid 0, 1 and a"
+            )
     real = False
     bits = bits_for(dps) + 24
     for _ in range(5):
