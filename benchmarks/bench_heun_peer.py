@@ -14,7 +14,8 @@ The rows (issue 21):
   continuation passes above z = 1 and z = a = 2) for Hℓ(2, 3/4; 1/2, 3/2, 1/3, 7/3; z) (DLMF
   31.7.1's instance of the tests). The peer calls ``HeunL`` once per point in one Octave
   session (its matching data are kept between calls, as it intends); heundisk evaluates the
-  same float64 points in one ``heung`` call at 16 digits (every digit proven) and at 50 digits.
+  same float64 points in one ``heung`` call at 16 digits (every digit proven) and at 50 digits,
+  and with ``heung_float64`` (float64 values, each with a proven error bound).
   Times are CPU seconds of the process (``cputime`` in Octave, ``time.process_time`` here): the
   machine is shared, and wall times (also printed) depend on the other jobs.
 * **agreement**: at every point, |HeunL − Hℓ| against the peer's own error estimate (its
@@ -39,6 +40,7 @@ from pathlib import Path
 import mpmath
 
 from heundisk.heun import heung
+from heundisk.heun.fast import heung_float64
 
 # the same float64 numbers on both sides: heung reads a float as the exact binary number it
 # holds, Octave rounds 1/3 and 7/3 to the same doubles as Python
@@ -158,10 +160,20 @@ def main() -> int:
             vals, cpu, wall = timed(lambda d=dps: heung(*PARS, zs, dps=d))
             ours[dps] = vals
             rows.append((f"heundisk heung, {dps} digits proven", cpu, wall))
+        (fv, fb), cpu, wall = timed(lambda: heung_float64(*PARS, zs))
+        rows.append(("heundisk heung_float64 (error bound proven)", cpu, wall))
         print("\n| code | CPU ms/point | wall ms/point | peer CPU / this CPU |")
         print("|---|---|---|---|")
         for name, cpu, wall in rows:
             print(f"| {name} | {1e3 * cpu / n:.2f} | {1e3 * wall / n:.2f} | {p_cpu / cpu:.1f} |")
+        worst_bound = max(b / abs(v) for v, b in zip(fv, fb, strict=True))
+        worst_f = max(
+            abs(v - complex(h)) / abs(complex(h)) for v, h in zip(fv, ours[16], strict=True)
+        )
+        print(
+            f"\nheung_float64: proven relative bound <= {worst_bound:.1e} at every point; "
+            f"actual error <= {worst_f:.1e} (against heung's 16 digits)"
+        )
         # agreement with the peer, judged by heundisk's proven 16 digits
         small = within = 0
         worst_ratio = 0.0

@@ -338,6 +338,28 @@ class Continuation:
 
     def expand_many(self, c: Exact, ys: Sequence[State], xs: Sequence[Exact]) -> list[list[State]]:
         """:meth:`expand` for several initial states at one centre (the bounds shared)."""
+        with working_precision(_BOUND_PREC):
+            reach = arb(0)
+            for x in xs:
+                # abs of the correctly rounded complex(x): a few ulps, well inside the factor
+                reach = reach.max(arb(abs(complex(x)) * (1 + 2.0**-40)))
+        xbs = [x.ball() for x in xs]
+        on_axis = self.real and c.is_real
+        out = []
+        for coeffs, tv, td in self.series(c, ys, reach):
+            poly = acb_poly(coeffs)
+            dpoly = poly.derivative()
+            ev, ed = error_ball(tv, on_axis), error_ball(td, on_axis)
+            out.append([(poly(x) + ev, dpoly(x) + ed) for x in xbs])
+        return out
+
+    def series(self, c: Exact, ys: Sequence[State], reach: arb) -> list[tuple[list[acb], arb, arb]]:
+        """For each state y at c: Taylor coefficients y_0..y_N and the proven tails tv, td.
+
+        |Σ_{m>N} y_m x^m| ≤ tv and |Σ_{m>N} m y_m x^(m−1)| ≤ td at every |x| ≤ `reach`
+        (an upper bound, below the distance to the nearest singular point); N is raised until
+        both are below 2^-bits of the state's scale.
+        """
         self.expansions += len(ys)
         cb = c.ball()
         with working_precision(_BOUND_PREC):
@@ -349,20 +371,14 @@ class Continuation:
             MAR = sum((self.res.A[i] * R / d[i] for i in range(3)), arb(0))
             MBR2 = sum((self.res.B[i] * R * R / d[i] for i in range(3)), arb(0))
             MAR, MBR2 = arb(MAR.upper()), arb(MBR2.upper())
-            reach = arb(0)
-            for x in xs:
-                # abs of the correctly rounded complex(x): a few ulps, well inside the factor
-                reach = reach.max(arb(abs(complex(x)) * (1 + 2.0**-40)))
             eta = arb((reach / R).upper())
             h = float(reach.mid())
         if not eta < 1:
             raise PrecisionLossError("a continuation step reaches beyond the nearest singularity")
-        xbs = [x.ball() for x in xs]
         polys = _local_polys(self.params, cb)
         # the induction starts at a low order n0, where the balls are still narrow (their
         # radii grow like u*^-m, faster than R^-m): K over y_0..y_n0 bounds every later y_m
         n0, s = _induction_start(MAR, MBR2)
-        on_axis = self.real and c.is_real
         out = []
         for y in ys:
             with working_precision(_BOUND_PREC):
@@ -379,10 +395,7 @@ class Continuation:
                 N = int(N * 1.15) + 8
             else:
                 raise PrecisionLossError("the Taylor tail of a continuation step was not bounded")
-            poly = acb_poly(coeffs.extend(N + 1))
-            dpoly = poly.derivative()
-            ev, ed = error_ball(tv, on_axis), error_ball(td, on_axis)
-            out.append([(poly(x) + ev, dpoly(x) + ed) for x in xbs])
+            out.append((coeffs.extend(N + 1), tv, td))
         return out
 
     def transfer(self, c: Exact, x: Exact) -> tuple[acb, acb, acb, acb]:
