@@ -27,7 +27,7 @@ FMA, whose relative error is at most √5 u [Brent, Percival, Zimmermann, Math. 
 * the tail: t (proven, in balls);
 * the coefficients: :math:`|\hat d_k - d_k| \le r_k + 2u |d_k|` (the ball radius r_k and
   the conversion of each part of the midpoint to a double, within one ulp), at most
-  :math:`\sum_k r_k + 2.02\, u S` (|t|^k ≤ |t̂|^k (1 + 2u)^k);
+  :math:`\sum_k r_k + 2.02\, u S` (as :math:`|t|^k \le |\hat t|^k (1 + 2u)^k`);
 * the argument: :math:`|\hat t - t| \le u |t|` (one rounding of each part of z − c), so
   :math:`|p(\hat t) - p(t)| \le u |t| \max |p'| \le 1.01\, u\, T`;
 * Horner's scheme: each of its N steps multiplies and adds, a relative error of at most

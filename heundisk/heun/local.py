@@ -47,12 +47,13 @@ cuts of Hℓ.
 
 *Proof of the digits.* The φ_k are computed in ball arithmetic from the balls of the Maclaurin
 coefficients of Hℓ (power series exp, log and inverse of balls, so every φ_k is enclosed). For
-the tail, choose ρ ≤ min(1, |a|)/2 with :math:`S = \sum_{m \ge 1} |c_m| \rho^m < 1` (the c_m
-summed in balls up to N, beyond N by the proven majorant of :mod:`heundisk.heun.series`).
-Then on |z| ≤ ρ, :math:`|H\ell| \ge 1 - S`, :math:`|(1-z)^{-\delta}| = e^{-\Re(\delta
-\mathrm{Log}(1-z))} \le e^{|\delta| \cdot (-\log(1-\rho))}`, likewise for
-:math:`(1-z/a)^{-\epsilon}` with ρ/|a|, so :math:`|\varphi| \le M = e^{|\delta| L_1 +
-|\epsilon| L_a}/(1-S)^2` and by Cauchy :math:`|\varphi_k| \le M \rho^{-k}`. At
+the tail, choose :math:`\rho \le \min(1, |a|)/2` with
+:math:`S = \sum_{m \ge 1} |c_m| \rho^m < 1` (the c_m summed in balls up to N, beyond N by the
+proven majorant of :mod:`heundisk.heun.series`). Then on :math:`|z| \le \rho`,
+:math:`|H\ell| \ge 1 - S`, :math:`|(1-z)^{-\delta}| = e^{-\Re(\delta \mathrm{Log}(1-z))}
+\le e^{|\delta| \cdot (-\log(1-\rho))}`, likewise for :math:`(1-z/a)^{-\epsilon}` with
+:math:`\rho/|a|`, so :math:`|\varphi| \le M = e^{|\delta| L_1 + |\epsilon| L_a}/(1-S)^2` and
+by Cauchy :math:`|\varphi_k| \le M \rho^{-k}`. At
 :math:`|z| \le \eta\rho`, η < 1, the tails beyond N (N ≥ n) are
 
 .. math::
@@ -61,11 +62,11 @@ Then on |z| ≤ ρ, :math:`|H\ell| \ge 1 - S`, :math:`|(1-z)^{-\delta}| = e^{-\R
     \le \frac{M \rho^{-n} \eta^{N+1-n}}{1-\eta}, \qquad
     \Big|\sum_{k > N} \varphi_k z^{k-n-1}\Big| \le \frac{M \rho^{-n-1} \eta^{N-n}}{1-\eta}.
 
-They are added to the balls of v and v' at a point x0 of [0, z] with |x0| ≤ ηρ; Hℓ(x0) and
-Hℓ'(x0) come from :func:`~heundisk.heun.series.maclaurin_values` (proven), and the state
-(y2, y2') at x0 is continued to z by the certified steps of :mod:`.continuation` (y2 solves
-the same equation). Every digit returned is proven, as for
-:func:`~heundisk.heun.function.heung`.
+They are added to the balls of v and v' at a point x0 of [0, z] with
+:math:`|x_0| \le \eta\rho`; Hℓ(x0) and Hℓ'(x0) come from
+:func:`~heundisk.heun.series.maclaurin_values` (proven), and the state (y2, y2') at x0 is
+continued to z by the certified steps of :mod:`.continuation` (y2 solves the same equation).
+Every digit returned is proven, as for :func:`~heundisk.heun.function.heung`.
 
 **Along a path.** :func:`second_solution_path` starts from the local state at a point x0 of
 the first leg (principal Log there) and continues it along the polygon, which may wind around
