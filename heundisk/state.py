@@ -178,7 +178,11 @@ def needs_csc(*forms: tuple) -> bool:
 
 
 def trig_functions(th: Any, csc: bool) -> tuple:
-    """(1/sin θ, 1, cot θ, cos θ, sin θ) of a ball (the first and third only if `csc`)."""
+    """(1/sin θ, 1, cot θ, cos θ, sin θ) of a ball (the first and third only if `csc`).
+
+    `th` is an arb ball or anything with ``sin_cos()`` (:class:`heundisk.tilt.TiltAt`, which
+    takes them from π − θ next to π).
+    """
     s, co = th.sin_cos()
     if not csc:
         return (None, 1, None, co, s)
@@ -234,11 +238,12 @@ def wronskian_projection(b: Any, db: Any, y1: Any, dy1: Any, y2: Any, dy2: Any) 
 
 
 def state_coefficients(
-    disk: Disk, theta: flint.arb, b0: flint.arb, v0: flint.arb, basis: tuple
+    disk: Disk, theta: Any, b0: flint.arb, v0: flint.arb, basis: tuple
 ) -> tuple[flint.arb, flint.arb]:
     """(p, q) in balls with b = p b1 + q b2 through the state (θ0, b0, v0).
 
-    ``basis`` is (b1, b1', b2, b2') at the tilt ball `theta` of θ0; db/dθ at θ0 comes from
+    ``basis`` is (b1, b1', b2, b2') at the tilt `theta` of θ0 (an arb ball, or anything with
+    ``sin_cos()``, such as a :class:`heundisk.tilt.TiltAt`); db/dθ at θ0 comes from
     (17)–(18), then :func:`wronskian_projection`.
 
     Examples

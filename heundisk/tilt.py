@@ -964,6 +964,18 @@ class TiltAt:
             self._form = exact_form(self.source)
         return self._form  # type: ignore[return-value]
 
+    def sin_cos(self) -> tuple[flint.arb, flint.arb]:
+        """Balls of sin θ and cos θ of the true tilt (what the relation (17) takes).
+
+        For a reflected tilt they come from the point π − θ (sin θ = sin(π − θ),
+        cos θ = −cos(π − θ)): next to π, the ball of θ itself holds sin θ only to its absolute
+        radius, wider than sin θ at θ = π − 1e-300.
+        """
+        if not self.reflected:
+            return self.theta.sin_cos()
+        s, c = self.point_ball().sin_cos()
+        return s, -c
+
     def point_ball(self) -> flint.arb:
         """An arb ball that contains the true point (π − θ for a reflected tilt)."""
         import flint
@@ -1078,7 +1090,8 @@ def tilt_at(value: object, work: int, planar: bool, name: str = "theta") -> Tilt
             read_at = work + 30
             point_form = PI - form
             point = point_form.value(read_at)
-            slack = mpmath.mpf(10) ** (25 - read_at)  # the reading of π − θ
+            # the reading of π − θ, relative to π − θ itself (which may be tiny: θ next to π)
+            slack = abs(point) * mpmath.mpf(10) ** (1 - read_at)
         else:
             point = min(theta, half)
             point_form = form

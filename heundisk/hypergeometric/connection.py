@@ -313,17 +313,23 @@ def frobenius_via_basis(
 
 
 def evaluate(
-    disk: Disk, thetas: Iterable[object], p: object = 1, q: object = 0, *, dps: int = 30
+    disk: Disk,
+    thetas: Iterable[object],
+    p: object = 1,
+    q: object = 0,
+    *,
+    dps: int = 30,
+    guard: int = GUARD,
 ) -> list[tuple[mpmath.mpf, mpmath.mpf]]:
     r"""p·b1 + q·b2 and its θ-derivative at many θ, by mpmath's hyp2f1, checked by flint.
 
-    Every value is computed twice, independently: by mpmath's ``hyp2f1`` at dps + 15 working
-    digits (for b1 alone region by region, :mod:`.checked`; with b2 the closed forms of
+    Every value is computed twice, independently: by mpmath's ``hyp2f1`` at dps + `guard`
+    working digits (for b1 alone region by region, :mod:`.checked`; with b2 the closed forms of
     :mod:`.forms`), and by python-flint's ``acb.hypgeom_2f1`` in balls that contain the exact
     value. The mpmath value is returned, rounded to `dps` digits, only if it lies within
     10^−(dps+1) (relative) of every point of the flint ball: the guarantee is "checked". Where
-    it does not, both are recomputed with more digits (mpmath with 30, 60, 120, 240 guard digits,
-    flint with as many more bits); then PrecisionLossError.
+    it does not, both are recomputed with more digits (mpmath with 2, 4, 8, 16 times `guard`
+    guard digits, flint with as many more bits); then PrecisionLossError.
 
     Parameters
     ----------
@@ -334,6 +340,10 @@ def evaluate(
         Coefficients of b1 and b2 (read exactly; strings like "1/3").
     dps : int
         Digits wanted in every value (relative).
+    guard : int
+        Working digits beyond `dps` of the first evaluation (default 15). A value that cancels
+        (db1/dθ ~ θ of a planar disk at a tiny tilt: its O(1) terms cancel to O(θ)) needs about
+        log10(1/θ) more.
 
     Returns
     -------
@@ -355,14 +365,14 @@ def evaluate(
     check_dps(dps)
     pq = to_fraction(p, "p"), to_fraction(q, "q")
     thetas = list(thetas)
-    wp = dps + GUARD
+    wp = dps + guard
     points = [parse_theta(t, wp) for t in thetas]
     main = _main_values(disk, points, pq, wp)
-    balls = _check_balls(disk, thetas, pq, _bits(dps, GUARD))
+    balls = _check_balls(disk, thetas, pq, _bits(dps, guard))
     out: list[tuple[mpmath.mpf, mpmath.mpf]] = []
     for i, theta in enumerate(thetas):
         m, ball = main[i], balls[i]
-        g = 2 * GUARD
+        g = 2 * guard
         for _ in range(_RETRIES):
             if _within(m, ball, dps):
                 break

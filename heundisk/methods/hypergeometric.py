@@ -49,32 +49,35 @@ class HypergeometricMethod(Method):
     ) -> list[BasisValues]:
         """Balls of b1, b1', b2, b2' from :func:`heundisk.hypergeometric.evaluate`."""
         from ..hypergeometric import evaluate
+        from ..hypergeometric._precision import GUARD
 
         points = list(thetas)
-        values = _raw(evaluate, disk, points, dps, need)
+        values = _raw(evaluate, disk, points, dps, need, GUARD)
         # A value that cancels completely in the connection formulas (db1/dθ ~ θ of a planar
-        # disk at tiny θ) comes back as an exact 0 at both precisions; more digits resolve it.
-        work, digits = dps, [dps] * len(points)
+        # disk at tiny θ: its O(1) terms cancel to O(θ)) comes back as an exact 0 at both
+        # precisions; more guard digits resolve it (about log10(1/θ) of them). The digits asked
+        # for stay `dps`: the cancelling value has fewer digits than the working precision.
+        guard = GUARD
         for _ in range(_ZERO_RETRIES):
             zeros = [i for i, v in enumerate(values) if any(x == 0 for x in v if x is not None)]
             if not zeros:
                 break
-            work = 2 * work + 20
-            again = _raw(evaluate, disk, [points[i] for i in zeros], work, need)
+            guard = 2 * guard + dps + 20
+            again = _raw(evaluate, disk, [points[i] for i in zeros], dps, need, guard)
             for i, v in zip(zeros, again, strict=True):
-                values[i], digits[i] = v, work
+                values[i] = v
         return [
-            BasisValues(*(None if x is None else ball_from_digits(x, d) for x in v))
-            for v, d in zip(values, digits, strict=True)
+            BasisValues(*(None if x is None else ball_from_digits(x, dps) for x in v))
+            for v in values
         ]
 
 
 def _raw(
-    evaluate, disk: Disk, thetas: list, dps: int, need: tuple[bool, bool] = (True, True)
+    evaluate, disk: Disk, thetas: list, dps: int, need: tuple[bool, bool], guard: int
 ) -> list[tuple]:
     none = [(None, None)] * len(thetas)
-    one = evaluate(disk, thetas, 1, 0, dps=dps) if need[0] else none
-    two = evaluate(disk, thetas, 0, 1, dps=dps) if need[1] else none
+    one = evaluate(disk, thetas, 1, 0, dps=dps, guard=guard) if need[0] else none
+    two = evaluate(disk, thetas, 0, 1, dps=dps, guard=guard) if need[1] else none
     if len(one) != len(thetas) or len(two) != len(thetas):
         raise PrecisionLossError("the hypergeometric method returned the wrong number of values")
     return [(*u, *w) for u, w in zip(one, two, strict=True)]

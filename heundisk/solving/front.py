@@ -116,7 +116,7 @@ def _evaluate(
     exact_at = []  # the user's own state at θ0: returned exactly
     if state is not None:
         b0, v00 = (arb_from_mpf(x) for x in (solution.b0, solution.v0))
-        db0 = rel.db_from_v0(state.theta, b0, v00)
+        db0 = rel.db_from_v0(state, b0, v00)
         # the same exact tilt rounds to the same θ̃: compare the exact forms only then
         exact_at = [
             t.value == state.value and state.form is not None and t.form == state.form
@@ -137,10 +137,10 @@ def _evaluate(
         values = _state_values(m, disk, pts, solution, state, work)
     else:
         values = _basis_values(m, disk, pts, solution, state, work)
-    spins = None if m.integrates_state else rel.v0_all([t.theta for t in pts], values)
+    spins = None if m.integrates_state else rel.v0_all(pts, values)
     for j, (i, (b, v)) in enumerate(zip(todo, values, strict=True)):
         if spins is None:
-            db, v0 = rel.db_from_v0(tilts[i].theta, b, v), v
+            db, v0 = rel.db_from_v0(tilts[i], b, v), v
         else:
             db, v0 = v, spins[j]
         if b == 0 and db == 0:
@@ -152,7 +152,7 @@ def _evaluate(
 def _projection(disk: Disk, solution: InitialState, state: TiltAt, phi: tuple) -> tuple:
     """(p, q) with b = p b1 + q b2 through the state, from the basis `phi` at θ0."""
     b0, v0 = arb_from_mpf(solution.b0), arb_from_mpf(solution.v0)
-    return state_coefficients(disk, state.theta, b0, v0, phi)
+    return state_coefficients(disk, state, b0, v0, phi)
 
 
 def _combined_values(m, disk, pts, solution, state, work) -> list[tuple] | None:
