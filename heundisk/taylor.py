@@ -476,7 +476,13 @@ def expand(
         B = _majorant(system, c, rho)
         scale = max((abs(v).upper() for v in y0), default=arb(0))
         tol = arb(scale) * arb(2) ** (-bits)
-        eta = float((arb(reach.upper()) / arb(rho.lower())).mid())
+        ratio = arb(reach.upper()) / arb(rho.lower())
+        eta = float(ratio.mid())
+        if eta == 0 and reach > 0 and ratio < 1:
+            # a reach below float's range (a target 1e-400 from the centre: the leg from π/2
+            # to π/2 − 1e-400 of a planar disk) is no reason to give up: η only plans the
+            # number of terms (few), the tail is proven in balls
+            eta = _TINY_ETA
     Y = [[v] for v in y0]
     Z = [[arb(0)] for _ in y0]  # Z[i][m] = m y_i[m]
     hopeless = not (0 < eta < 1) or not B.is_finite() or not all(v.is_finite() for v in y0)
@@ -520,6 +526,9 @@ def expand(
         if exp.tail(reach) <= tol or n_cap <= N:
             return exp
         N = min(int(N * 1.06) + 4, n_cap)
+
+
+_TINY_ETA = 1e-300  # η for planning when reach/ρ underflows float (the bound uses the balls)
 
 
 def _predicted_terms(Brho: float, eta: float, bits: int) -> float:

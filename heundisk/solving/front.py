@@ -382,20 +382,25 @@ def solve(
     guard = [GUARD_DIGITS] * len(thetas)
     done: list[tuple | None] = [None] * len(thetas)
     last: Exception | None = None
+    refused: list[int] = []  # tilts at which the method itself gave up
+
+    def attempt(todo: list[int], work: int) -> tuple[list[TiltAt], list[_Values]]:
+        with mpmath.workdps(work), flint_context(work + 10):
+            tilts = tilts_at([thetas[i] for i in todo], work, planar)
+            state = (
+                tilt_at(solution.theta0, work, planar, "theta0")
+                if isinstance(solution, InitialState)
+                else None
+            )
+            return tilts, _evaluate(m, disk, tilts, solution, state, work)
+
     for _attempt in range(_ATTEMPTS):
-        todo = [i for i in range(len(thetas)) if done[i] is None]
+        todo = [i for i in range(len(thetas)) if done[i] is None and i not in refused]
         if not todo:
             break
         work = max(guard[i] for i in todo) + dps
         try:
-            with mpmath.workdps(work), flint_context(work + 10):
-                tilts = tilts_at([thetas[i] for i in todo], work, planar)
-                state = (
-                    tilt_at(solution.theta0, work, planar, "theta0")
-                    if isinstance(solution, InitialState)
-                    else None
-                )
-                values = _evaluate(m, disk, tilts, solution, state, work)
+            tilts, values = attempt(todo, work)
         except UnresolvedValue as exc:
             # a value the method could not resolve at this precision (an exact 0 returned,
             # a tilt's rounding not enclosed): more digits
@@ -404,11 +409,27 @@ def solve(
                 guard[i] = min(cap, 2 * guard[i] + need)
             continue
         except PrecisionLossError:
-            # the method raised its own precision and gave up: say so in the user's digits
-            where = ", ".join(str(thetas[i]) for i in todo[:3]) + (" ..." if len(todo) > 3 else "")
-            raise PrecisionLossError(
-                f"the {method} method could not certify {dps} digits at theta = {where}"
-            ) from None
+            # the method raised its own precision and gave up. A method evaluates a batch of
+            # tilts at once: the tilts are taken one by one to find those it cannot certify,
+            # and only those are refused (the others go on)
+            if len(todo) == 1:
+                refused.append(todo[0])
+                continue
+            tilts, values, kept = [], [], []
+            for i in todo:
+                try:
+                    (t,), (v,) = attempt([i], work)
+                except UnresolvedValue as exc:
+                    last = exc
+                    guard[i] = min(cap, 2 * guard[i] + need)
+                    continue
+                except PrecisionLossError:
+                    refused.append(i)
+                    continue
+                tilts.append(t)
+                values.append(v)
+                kept.append(i)
+            todo = kept
         for i, t, v in zip(todo, tilts, values, strict=True):
             balls = (v.b, v.db, v.v0)
             # the usual case first: every ball holds `need` digits (an exact ball, 0 included,
@@ -427,19 +448,31 @@ def solve(
                 guard[i] = min(cap, guard[i] + math.ceil(missing) + GUARD_DIGITS)
         if any(g > cap for g in guard):
             break
+    if refused:
+        raise PrecisionLossError(
+            f"the {method} method could not certify {dps} digits at {_where(thetas, refused)}"
+        )
     failed = [i for i in range(len(thetas)) if done[i] is None]
     if failed:
-        first = thetas[failed[0]]
         reason = (
             "a value cancels beyond the working precision (is it 0 there?)"
             if last is None
             else "the method could not resolve it"
         )
         raise PrecisionLossError(
-            f"could not certify {dps} digits of b, db/dtheta and v0 at theta = {first} with the "
-            f"{method} method: {reason}"
+            f"could not certify {dps} digits of b, db/dtheta and v0 at {_where(thetas, failed)} "
+            f"with the {method} method: {reason}"
         ) from None
     return make_table(disk, solution, m, dps, done)
+
+
+def _where(thetas: list, failed: list[int]) -> str:
+    """The failing tilts of a table, as the user gave them (the first three, and how many)."""
+    failed = sorted(failed)
+    shown = ", ".join(str(thetas[i]) for i in failed[:3])
+    more = f" and {len(failed) - 3} more" if len(failed) > 3 else ""
+    tilt = "theta" if len(failed) == 1 else f"{len(failed)} of {len(thetas)} tilts, theta"
+    return f"{tilt} = {shown}{more}"
 
 
 def _solve_float64(disk: Disk, thetas: object, solution, method: str) -> Float64Table:
