@@ -257,23 +257,7 @@ def evaluate_mpmath(terms, P: Exponents, theta: Num) -> tuple[Num, Num]:
     s, c = mpmath.sin(theta), mpmath.cos(theta)
     # x = 1 - e^{2iθ} formed as 2 sin²θ - 2i sinθ |cosθ|: never on the wrong side of its cut
     x = mpmath.mpc(2 * s**2, -2 * s * abs(c))
-    # ζ = 1 − x carries x to the working precision relative to |x| (the 2F1 of ζ has its
-    # singularity at ζ = 1 and forms 1 − ζ again, exactly): at a tiny tilt, ζ rounded to the
-    # working precision would have lost x, and with it every digit of b2 ~ x^-2
-    with mpmath.workdps(mpmath.mp.dps + _extra_digits(abs(x))):
-        zeta = 1 - x
-    return _evaluate(terms, P, MPMATH, theta, x, zeta)
-
-
-def _extra_digits(size: Any) -> int:
-    """Decimal digits beyond the working precision that keep x in ζ = 1 − x (|x| = `size`)."""
-    import math
-
-    import mpmath
-
-    if not size or size >= 1:
-        return 0
-    return int(math.ceil(-float(mpmath.log10(size)))) + 2
+    return _evaluate(terms, P, MPMATH, theta, x, 1 - x)
 
 
 def evaluate_flint(terms, P: Exponents, theta: Num) -> tuple[Num, Num]:
@@ -282,10 +266,10 @@ def evaluate_flint(terms, P: Exponents, theta: Num) -> tuple[Num, Num]:
 
     sn, cs = theta.sin(), theta.cos()
     x = flint.acb(2 * sn**2, -2 * sn * abs(cs))
-    # ζ = 1 − x with x kept to the working precision relative to |x| (as in
-    # :func:`evaluate_mpmath`): acb_hypgeom_2f1 forms 1 − ζ exactly from a ball with a small
-    # radius, but a ball of ζ rounded to the working precision holds 1 − ζ only to
-    # 2^-prec absolute, wider than x itself at a tilt below about 2^-prec
+    # ζ = 1 − x with x kept to the working precision relative to |x|: acb_hypgeom_2f1 forms
+    # 1 − ζ exactly from a ball with a small radius, but a ball of ζ rounded to the working
+    # precision holds 1 − ζ only to 2^-prec absolute, wider than x itself at a tilt below
+    # about 2^-prec (b2 ~ x^-2 at θ = 1e-250 was a ball around 0)
     from ..core.balls import working_precision
 
     ax = abs(x).upper()
