@@ -36,7 +36,8 @@ from _timing import best  # the scripts beside this one
 from bench_frobenius import hyp2f1_pointwise
 
 DISK = Disk.euler_toy()
-STATE = InitialState("pi/4", "1", "0.5")
+STATE_ARGS = ("pi/4", "1", "0.5")
+STATE = InitialState(*STATE_ARGS)
 GRID = "pi/2000:pi/2:1000"
 REPEAT = 3
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -148,12 +149,19 @@ def vars_of(state: InitialState) -> tuple:
     return state.theta0, state.b0, state.v0
 
 
-def one_point(dps: int, method: str, timeout: float) -> str:
-    """Seconds for b, db/dθ and v0 at θ = 1.2 through solve() in a fresh process (cold)."""
+def one_point(dps: int, method: str, timeout: float, state: bool = False) -> str:
+    """CPU seconds for b, db/dθ and v0 at θ = 1.2 through solve() in a fresh process (cold).
+
+    The regular solution b1 by default; with `state`, the particular solution of :data:`STATE`
+    (b1 and b2 at θ and at θ0: several times the work of b1 alone). CPU time of the process,
+    not wall time, so that a busy machine does not inflate it (much).
+    """
+    solution = f"InitialState(*{STATE_ARGS!r})" if state else "'regular'"
     code = (
-        "import time; from heundisk import Disk; from heundisk.solving.front import solve; "
-        f"t = time.perf_counter(); solve(Disk.euler_toy(), ['1.2'], method={method!r}, "
-        f"dps={dps}); print(time.perf_counter() - t)"
+        "import time; from heundisk import Disk; "
+        "from heundisk.solving.front import InitialState, solve; "
+        f"t = time.process_time(); solve(Disk.euler_toy(), ['1.2'], solution={solution}, "
+        f"method={method!r}, dps={dps}); print(time.process_time() - t)"
     )
     try:
         out = subprocess.run(
@@ -241,13 +249,18 @@ def rows(quick: bool) -> list[tuple[str, str, str, str, str]]:
             cell = one_point(3000, m, 150)
             out.append(
                 (
-                    f"one point (θ = 1.2) at 3000 digits, {m}",
+                    f"one point (θ = 1.2) of b1 at 3000 digits, {m} (CPU)",
                     cell,
                     "≤ 30 s",
                     "",
                     _met(_seconds(cell) <= 30),
                 )
             )
+        for m in ("heun", "hypergeometric", "ode"):
+            # the state needs b1 and b2 at θ and θ0; no target of its own
+            cell = one_point(3000, m, 600, state=True)
+            label = f"one point (θ = 1.2) of the state at 3000 digits, {m} (CPU)"
+            out.append((label, cell, "", "", ""))
         cell = one_point(10000, "heun", 240)
         out.append(
             (

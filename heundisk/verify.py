@@ -60,8 +60,10 @@ def agreement(
 ) -> list[int]:
     """Per tilt, the digits in which every table agrees, least over `columns`, at most `cap`.
 
-    The one comparison of methods: the command line (``table --method all``, ``verify
-    methods``), :func:`compare_methods` and the plots all use it.
+    The one comparison of methods in digits: the command line (``table --method all``,
+    ``verify methods``) and :func:`compare_methods` use it. The planar figure of
+    :mod:`heundisk.plots` (its panel (d)) does not: it plots the relative difference
+    |b − b_heun|/|b_heun| of each method itself, a continuous measure rather than digits.
 
     Parameters
     ----------

@@ -48,7 +48,10 @@ When a disk's tables are built they are **checked**: at both ends of every regio
 and at two points of the Frobenius region, the float64 tables of b1 and b2 are compared with the
 ball path (an independent method: the continuation in t of
 :mod:`~heundisk.frobenius.continuation`), and a disagreement above :math:`2^{-49}` of the size
-of the terms raises :class:`~heundisk.errors.InternalError`: a wrong table is never used.
+of the terms raises :class:`~heundisk.errors.InternalError`: a table wrong at the ends of a
+region (where a truncated series errs most) is never used. Between the ends the tables are not
+compared: a wrong coefficient whose error vanished at both ends would go unseen by this check
+(the tests compare the float64 path with the 40-digit path inside the regions).
 
 Float64 cannot hold b2 ≈ 4/θ² and its derivative ≈ −8/θ³ below θ ≈ 1e-102: a solution with a
 b2 part (q ≠ 0) is refused below θ = 1e-100 (:class:`~heundisk.errors.ParameterError`), never

@@ -5,8 +5,13 @@ mpmath (``hyp2f1``; b1 in the band around π/6 by the Taylor series of the hyper
 from ``hyp2f1`` values at its centres; b2 and states by the closed forms of
 :mod:`heundisk.hypergeometric.forms`) and again, independently, with python-flint's
 ``acb_hypgeom_2f1`` in balls,
-and returns the mpmath value only where it lies within 10^−(dps+1) of the flint ball: its
-guarantee is ``"checked"`` (two independent evaluations agree).
+and returns the mpmath value only where it lies within 10^−(dps+1) of every point of the flint
+ball. Given flint, that is a rigorous bound of the error of the mpmath value as a value of the
+*closed forms* of :mod:`heundisk.hypergeometric.forms` (both libraries evaluate the same forms).
+That the closed forms are b1 and b2 rests on connection formulas derived by hand (A&S 15.3.12,
+DLMF 15.10.21; see :mod:`heundisk.hypergeometric.connection`) and checked numerically against the
+heun method by the tests, not proven by the code: the guarantee is ``"checked"``, not
+``"proven"``.
 """
 
 from __future__ import annotations

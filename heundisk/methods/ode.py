@@ -1,9 +1,11 @@
 """The ODE method: Taylor integration of the first-order system (17)–(18) in θ, in balls.
 
-A thin adapter over :func:`heundisk.integrate.enclose` (b1, b2 start at
-:func:`heundisk.integrate.seed_point`, from their Frobenius series at θ = 0): the balls of b and
-v0 are handed to the front end as they are (enclosures at one working precision over the whole
-tilt ball; the front end checks their digits and asks again with more). The balls hold the
+A thin adapter over :func:`heundisk.integrate.enclose`. b1 and b2 start at
+:func:`heundisk.integrate.seed_point`, θ = 2 atan(1/8), from the heun method's own Frobenius
+series (:func:`heundisk.frobenius.series.frobenius_centre`): for b1 and b2 this method is
+independent of heun only beyond that seed. A state is integrated from the state itself. The balls
+of b and v0 are handed to the front end as they are (enclosures at one working precision over
+the whole tilt ball; the front end checks their digits and asks again with more). The balls hold the
 rounding errors and a proven majorant bound of the Taylor truncation error (from the partial
 fractions of the system's coefficients), so the guarantee is ``"proven"``
 (:data:`ODE_GUARANTEE`, which a test keeps equal to :data:`heundisk.integrate.GUARANTEE`).

@@ -118,6 +118,18 @@ def render_paper_report(entries: list[PaperEntry], fmt: str = "markdown") -> str
     return "\n".join(lines)
 
 
+def _result(entries: list[PaperEntry], bad: list[PaperEntry], listing: str) -> str:
+    """The headline count: printed items right as printed and slips (not definitions etc.)."""
+    checked = [x for x in entries if x.kind in CHECKED_KINDS]
+    right = sum(x.status == "verified" for x in checked)
+    rest = len(entries) - len(checked)
+    return (
+        f"{len(checked)} printed items checked, {right} right as printed and {len(bad)} not: "
+        f"{listing}; the other {rest} entries (definitions, a repeat, a cross-check not in the "
+        "paper) hold too, but are not counted as confirmations of the paper"
+    )
+
+
 def paper_check_document(entries: list[PaperEntry], dps: int = 50) -> str:
     """The text of ``docs/paper-check.md``: an introduction, the table and the corrections."""
     import sympy as sp
@@ -143,7 +155,7 @@ is confirmed numerically at random points at {dps} digits. The transcription is
 `heundisk.paper.transcription`, the checks `heundisk.paper.checks`, this report
 `heundisk.paper.report`.
 
-**Result:** {len(entries)} entries, {len(entries) - len(bad)} verified, {len(bad)} not: {listing}.
+**Result:** {_result(entries, bad, listing)}.
 
 **Count:** {tally(entries)}.
 

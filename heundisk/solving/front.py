@@ -348,7 +348,9 @@ def solve(
     ParameterError
         On an unknown method or solution, or a tilt outside the domain.
     PrecisionLossError
-        If a value cannot be certified to `dps` digits even at raised working precision.
+        If a value cannot be certified to `dps` digits even at raised working precision. The
+        table is refused as a whole, and the message names the tilts that failed, and only
+        those (the others are computed first, to tell them apart).
 
     Examples
     --------

@@ -12,10 +12,11 @@ the balls carry `dps` correct digits, so the printed digits of the closed forms 
 (the closed forms themselves are checked against the equations of motion symbolically, against
 an energy route, Kane's method and time integration: see ``tests/test_steady_*.py``). A sign that
 the balls cannot decide (a motion exactly on the stability boundary, a double root) raises
-:class:`~heundisk.errors.PrecisionLossError` instead of guessing. One decision is only
-*checked*: a tilt is taken to be the straight-rolling tilt tan θ = 2/e (where C = 0 exactly) when
-2 cos θ − e sin θ contains 0 at the working precision and at twice as many digits (so "pi/2" for
-e = 0, "pi/4" for e = 2).
+:class:`~heundisk.errors.PrecisionLossError` instead of guessing. Whether a tilt is the
+straight-rolling tilt tan θ = 2/e (where C = 0 exactly) is decided exactly for every tilt
+a + b·π with rational a, b (by Lindemann–Weierstrass and Niven's theorem: only "pi/2" for e = 0
+and "pi/4" for e = 2 are); any other expression is decided by balls that exclude 0, or refused
+(see :func:`_is_straight_tilt`): a tilt is never taken for the straight one on rounding.
 
 Geometry of a steady motion (derived from the centre-of-mass velocity in
 :func:`heundisk.equations.steady.centre_of_mass_speed_squared`): the contact point moves with speed
