@@ -165,3 +165,15 @@ def test_taylor_step_below_float_range():
         for got, start in zip(y, y0, strict=True):
             assert got.is_finite() and got.rad() < arb(10) ** -440, got.rad()
             assert abs(got - start) < arb(10) ** -390, got - start
+
+
+def test_cli_table_at_1e_250_exits_0(capsys):
+    # the command of the issue, which exited 1
+    from heundisk.cli import main
+
+    argv = ["table", "--disk", "euler-toy", "--solution", "log", "--theta", "1e-250"]
+    assert main([*argv, "--method", "hypergeometric", "--dps", "30"]) == 0
+    row = capsys.readouterr().out.strip().splitlines()[-1].split(",")
+    with mpmath.workdps(40):
+        t = mpmath.tan(mpmath.mpf("1e-250") / 2)
+        assert abs(mpmath.mpf(row[1]) * t**2 - 1) < mpmath.mpf(10) ** -29, row
