@@ -177,3 +177,10 @@ def test_cli_table_at_1e_250_exits_0(capsys):
     with mpmath.workdps(40):
         t = mpmath.tan(mpmath.mpf("1e-250") / 2)
         assert abs(mpmath.mpf(row[1]) * t**2 - 1) < mpmath.mpf(10) ** -29, row
+
+
+def test_the_method_default_guard_is_evaluate_s():
+    from heundisk.hypergeometric._precision import GUARD
+    from heundisk.methods import hypergeometric as method
+
+    assert method._DEFAULT_GUARD == GUARD

@@ -27,6 +27,7 @@ from .base import BasisValues, Method, ball_from_digits
 __all__ = ["HypergeometricMethod"]
 
 _ZERO_RETRIES = 4
+_DEFAULT_GUARD = 15  # heundisk.hypergeometric._precision.GUARD (a test keeps them equal)
 
 
 class HypergeometricMethod(Method):
@@ -54,15 +55,14 @@ class HypergeometricMethod(Method):
     ) -> list[BasisValues]:
         """Balls of b1, b1', b2, b2' from :func:`heundisk.hypergeometric.evaluate`."""
         from ..hypergeometric import evaluate
-        from ..hypergeometric._precision import GUARD
 
         points = list(thetas)
-        values = _raw(evaluate, disk, points, dps, need, GUARD)
+        values = _raw(evaluate, disk, points, dps, need, _DEFAULT_GUARD)
         # A value that cancels completely in the connection formulas (db1/dθ ~ θ of a planar
         # disk at tiny θ: its O(1) terms cancel to O(θ)) comes back as an exact 0 at both
         # precisions; more guard digits resolve it (about log10(1/θ) of them). The digits asked
         # for stay `dps`: the cancelling value has fewer digits than the working precision.
-        guard = GUARD
+        guard = _DEFAULT_GUARD
         for _ in range(_ZERO_RETRIES):
             zeros = [i for i, v in enumerate(values) if any(x == 0 for x in v if x is not None)]
             if not zeros:
@@ -81,8 +81,11 @@ def _raw(
     evaluate, disk: Disk, thetas: list, dps: int, need: tuple[bool, bool], guard: int
 ) -> list[tuple]:
     none = [(None, None)] * len(thetas)
-    one = evaluate(disk, thetas, 1, 0, dps=dps, guard=guard) if need[0] else none
-    two = evaluate(disk, thetas, 0, 1, dps=dps, guard=guard) if need[1] else none
+    # the default guard is evaluate's own: passed only when raised (a stand-in for evaluate, as
+    # the A/B benchmark's older revision, need not take it)
+    kw = {"dps": dps} if guard == _DEFAULT_GUARD else {"dps": dps, "guard": guard}
+    one = evaluate(disk, thetas, 1, 0, **kw) if need[0] else none
+    two = evaluate(disk, thetas, 0, 1, **kw) if need[1] else none
     if len(one) != len(thetas) or len(two) != len(thetas):
         raise PrecisionLossError("the hypergeometric method returned the wrong number of values")
     return [(*u, *w) for u, w in zip(one, two, strict=True)]
