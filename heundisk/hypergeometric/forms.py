@@ -266,4 +266,17 @@ def evaluate_flint(terms, P: Exponents, theta: Num) -> tuple[Num, Num]:
 
     sn, cs = theta.sin(), theta.cos()
     x = flint.acb(2 * sn**2, -2 * sn * abs(cs))
-    return _evaluate(terms, P, FLINT, theta, x, 1 - x)
+    # ζ = 1 − x with x kept to the working precision relative to |x|: acb_hypgeom_2f1 forms
+    # 1 − ζ exactly from a ball with a small radius, but a ball of ζ rounded to the working
+    # precision holds 1 − ζ only to 2^-prec absolute, wider than x itself at a tilt below
+    # about 2^-prec (b2 ~ x^-2 at θ = 1e-250 was a ball around 0)
+    from ..core.balls import working_precision
+
+    ax = abs(x).upper()
+    extra = 0
+    if 0 < ax < 1:
+        man, exp = ax.mid().man_exp()  # |x| < 2^(exp + bit length)
+        extra = max(0, -int(exp) - int(man).bit_length()) + 10
+    with working_precision(flint.ctx.prec + extra):
+        zeta = 1 - x
+    return _evaluate(terms, P, FLINT, theta, x, zeta)

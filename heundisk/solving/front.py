@@ -116,7 +116,7 @@ def _evaluate(
     exact_at = []  # the user's own state at θ0: returned exactly
     if state is not None:
         b0, v00 = (arb_from_mpf(x) for x in (solution.b0, solution.v0))
-        db0 = rel.db_from_v0(state.theta, b0, v00)
+        db0 = rel.db_from_v0(state, b0, v00)
         # the same exact tilt rounds to the same θ̃: compare the exact forms only then
         exact_at = [
             t.value == state.value and state.form is not None and t.form == state.form
@@ -137,10 +137,10 @@ def _evaluate(
         values = _state_values(m, disk, pts, solution, state, work)
     else:
         values = _basis_values(m, disk, pts, solution, state, work)
-    spins = None if m.integrates_state else rel.v0_all([t.theta for t in pts], values)
+    spins = None if m.integrates_state else rel.v0_all(pts, values)
     for j, (i, (b, v)) in enumerate(zip(todo, values, strict=True)):
         if spins is None:
-            db, v0 = rel.db_from_v0(tilts[i].theta, b, v), v
+            db, v0 = rel.db_from_v0(tilts[i], b, v), v
         else:
             db, v0 = v, spins[j]
         if b == 0 and db == 0:
@@ -152,7 +152,7 @@ def _evaluate(
 def _projection(disk: Disk, solution: InitialState, state: TiltAt, phi: tuple) -> tuple:
     """(p, q) with b = p b1 + q b2 through the state, from the basis `phi` at θ0."""
     b0, v0 = arb_from_mpf(solution.b0), arb_from_mpf(solution.v0)
-    return state_coefficients(disk, state.theta, b0, v0, phi)
+    return state_coefficients(disk, state, b0, v0, phi)
 
 
 def _combined_values(m, disk, pts, solution, state, work) -> list[tuple] | None:
@@ -348,7 +348,9 @@ def solve(
     ParameterError
         On an unknown method or solution, or a tilt outside the domain.
     PrecisionLossError
-        If a value cannot be certified to `dps` digits even at raised working precision.
+        If a value cannot be certified to `dps` digits even at raised working precision. The
+        table is refused as a whole, and the message names the tilts that failed, and only
+        those (the others are computed first, to tell them apart).
 
     Examples
     --------
@@ -382,20 +384,25 @@ def solve(
     guard = [GUARD_DIGITS] * len(thetas)
     done: list[tuple | None] = [None] * len(thetas)
     last: Exception | None = None
+    refused: list[int] = []  # tilts at which the method itself gave up
+
+    def attempt(todo: list[int], work: int) -> tuple[list[TiltAt], list[_Values]]:
+        with mpmath.workdps(work), flint_context(work + 10):
+            tilts = tilts_at([thetas[i] for i in todo], work, planar)
+            state = (
+                tilt_at(solution.theta0, work, planar, "theta0")
+                if isinstance(solution, InitialState)
+                else None
+            )
+            return tilts, _evaluate(m, disk, tilts, solution, state, work)
+
     for _attempt in range(_ATTEMPTS):
-        todo = [i for i in range(len(thetas)) if done[i] is None]
+        todo = [i for i in range(len(thetas)) if done[i] is None and i not in refused]
         if not todo:
             break
         work = max(guard[i] for i in todo) + dps
         try:
-            with mpmath.workdps(work), flint_context(work + 10):
-                tilts = tilts_at([thetas[i] for i in todo], work, planar)
-                state = (
-                    tilt_at(solution.theta0, work, planar, "theta0")
-                    if isinstance(solution, InitialState)
-                    else None
-                )
-                values = _evaluate(m, disk, tilts, solution, state, work)
+            tilts, values = attempt(todo, work)
         except UnresolvedValue as exc:
             # a value the method could not resolve at this precision (an exact 0 returned,
             # a tilt's rounding not enclosed): more digits
@@ -404,11 +411,27 @@ def solve(
                 guard[i] = min(cap, 2 * guard[i] + need)
             continue
         except PrecisionLossError:
-            # the method raised its own precision and gave up: say so in the user's digits
-            where = ", ".join(str(thetas[i]) for i in todo[:3]) + (" ..." if len(todo) > 3 else "")
-            raise PrecisionLossError(
-                f"the {method} method could not certify {dps} digits at theta = {where}"
-            ) from None
+            # the method raised its own precision and gave up. A method evaluates a batch of
+            # tilts at once: the tilts are taken one by one to find those it cannot certify,
+            # and only those are refused (the others go on)
+            if len(todo) == 1:
+                refused.append(todo[0])
+                continue
+            tilts, values, kept = [], [], []
+            for i in todo:
+                try:
+                    (t,), (v,) = attempt([i], work)
+                except UnresolvedValue as exc:
+                    last = exc
+                    guard[i] = min(cap, 2 * guard[i] + need)
+                    continue
+                except PrecisionLossError:
+                    refused.append(i)
+                    continue
+                tilts.append(t)
+                values.append(v)
+                kept.append(i)
+            todo = kept
         for i, t, v in zip(todo, tilts, values, strict=True):
             balls = (v.b, v.db, v.v0)
             # the usual case first: every ball holds `need` digits (an exact ball, 0 included,
@@ -427,19 +450,31 @@ def solve(
                 guard[i] = min(cap, guard[i] + math.ceil(missing) + GUARD_DIGITS)
         if any(g > cap for g in guard):
             break
+    if refused:
+        raise PrecisionLossError(
+            f"the {method} method could not certify {dps} digits at {_where(thetas, refused)}"
+        )
     failed = [i for i in range(len(thetas)) if done[i] is None]
     if failed:
-        first = thetas[failed[0]]
         reason = (
             "a value cancels beyond the working precision (is it 0 there?)"
             if last is None
             else "the method could not resolve it"
         )
         raise PrecisionLossError(
-            f"could not certify {dps} digits of b, db/dtheta and v0 at theta = {first} with the "
-            f"{method} method: {reason}"
+            f"could not certify {dps} digits of b, db/dtheta and v0 at {_where(thetas, failed)} "
+            f"with the {method} method: {reason}"
         ) from None
     return make_table(disk, solution, m, dps, done)
+
+
+def _where(thetas: list, failed: list[int]) -> str:
+    """The failing tilts of a table, as the user gave them (the first three, and how many)."""
+    failed = sorted(failed)
+    shown = ", ".join(str(thetas[i]) for i in failed[:3])
+    more = f" and {len(failed) - 3} more" if len(failed) > 3 else ""
+    tilt = "theta" if len(failed) == 1 else f"{len(failed)} of {len(thetas)} tilts, theta"
+    return f"{tilt} = {shown}{more}"
 
 
 def _solve_float64(disk: Disk, thetas: object, solution, method: str) -> Float64Table:
