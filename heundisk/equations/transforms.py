@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
+from pathlib import Path
 
 import sympy as sp
 
@@ -30,14 +31,18 @@ from ._trig import _angle_symbols, normal
 from .reduction import second_order_coefficients
 
 __all__ = [
+    "RIEMANN_PATH",
     "HeunParameters",
     "cot_form_coefficients",
     "general_heun_parameters",
+    "generate_riemann_source",
     "heun_form_coefficients",
     "heun_polynomial_form",
     "heun_singular_points",
     "hypergeometric_parameters",
     "riemann_exponents",
+    "stored_riemann_exponents",
+    "write_riemann",
     "z_form_coefficients",
 ]
 
@@ -173,6 +178,79 @@ def riemann_exponents() -> dict[str, tuple[sp.Expr, sp.Expr]]:
     for name, pt in (("0", 0), ("1", 1), ("infinity", sp.oo)):
         roots = _indicial(p, q, z, pt)
         out[name] = tuple(sorted(roots, key=sp.default_sort_key))
+    return out
+
+
+RIEMANN_PATH = Path(__file__).with_name("_riemann.py")
+_POINTS = ("0", "1", "infinity")
+
+_RIEMANN_HEADER = '''"""The exponents of (22) at z = 0, 1, infinity -- GENERATED, do not edit.
+
+Written by ``scripts/generate_riemann.py`` from the sympy derivation
+(:func:`heundisk.equations.transforms.riemann_exponents`: the Lagrangian, the reduction to (21),
+the change of variable z = (1 + i cot theta)/2 and the indicial equations), which takes tens of
+seconds; :func:`heundisk.equations.transforms.stored_riemann_exponents` reads this file back.
+Each exponent is stored as the ``sympy.srepr`` of the exact expression in the symbols ``gamma``
+and ``delta`` (its ``str`` in the comment above it). A slow test checks that the file is current.
+"""
+
+__all__ = ["EXPONENTS"]
+
+EXPONENTS = {
+'''
+
+
+def generate_riemann_source() -> str:
+    """The text of ``_riemann.py``: :func:`riemann_exponents` as exact ``srepr`` strings.
+
+    Runs the derivation (tens of seconds).
+    """
+    ex = riemann_exponents()
+    lines = [_RIEMANN_HEADER.rstrip("\n")]
+    for point in _POINTS:
+        lines.append(f"    {point!r}: (")
+        for r in ex[point]:
+            lines.append(f"        # {r}")
+            lines.append(f"        {sp.srepr(r)!r},")
+        lines.append("    ),")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def write_riemann(path: Path | None = None) -> Path:
+    """Write :func:`generate_riemann_source` to `path` (default: the package's ``_riemann.py``)."""
+    path = RIEMANN_PATH if path is None else Path(path)
+    path.write_text(generate_riemann_source())
+    return path
+
+
+@cache
+def stored_riemann_exponents() -> dict[str, tuple[sp.Expr, sp.Expr]]:
+    r"""The exponents of (22) at z = 0, 1, ∞ as :func:`riemann_exponents` gives them, read back.
+
+    From the generated ``heundisk/equations/_riemann.py`` (exact sympy expressions in
+    ``k.gamma``, ``k.delta``), in milliseconds instead of the derivation's tens of seconds. A
+    slow test checks that the file is the current derivation; a fast one that the stored
+    exponents give a solution of (21) (Riemann's reduction to 2F1, evaluated by mpmath, against
+    the generated coefficients of (21) from :mod:`heundisk.equations._numeric`).
+
+    Examples
+    --------
+    >>> ex = stored_riemann_exponents()
+    >>> ex["infinity"]
+    (-2, 0)
+    >>> sp.expand(sum(ex["0"]) + sum(ex["1"]) + sum(ex["infinity"]))  # Fuchs' relation
+    1
+    """
+    from ._riemann import EXPONENTS
+
+    names = {"gamma": gamma, "delta": delta}
+    out = {}
+    for point in _POINTS:
+        pair = tuple(sp.sympify(text, locals=names) for text in EXPONENTS[point])
+        if len(pair) != 2 or not pair[0].free_symbols | pair[1].free_symbols <= {gamma, delta}:
+            raise DerivationError(f"_riemann.py: a malformed exponent pair at z = {point}")
+        out[point] = (pair[0], pair[1])
     return out
 
 

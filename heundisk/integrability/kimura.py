@@ -25,7 +25,10 @@ are decided here from the squares, which are exact numbers of the field Q(γ, δ
 The exponent differences of (23)
 --------------------------------
 From the sympy derivation of (22) (:func:`heundisk.equations.transforms.riemann_exponents`, which
-starts from the Lagrangian, not from the printed formula) the exponents at z = 0, 1, ∞ are
+starts from the Lagrangian, not from the printed formula; its result is generated into
+``heundisk/equations/_riemann.py`` and read back by
+:func:`~heundisk.equations.transforms.stored_riemann_exponents`, a slow test checking the file is
+current) the exponents at z = 0, 1, ∞ are
 3/4 ∓ ¼√(9 − 4γ − 4iδ), 3/4 ∓ ¼√(9 − 4γ + 4iδ) and {−2, 0}, so
 
 .. math::
@@ -233,10 +236,13 @@ def _rational_sqrt(square: sp.Expr) -> Fraction | None:
 
 @cache
 def _derived_squares() -> tuple[tuple[sp.Expr, sp.Expr], ...]:
-    """(sum, difference²) of the two exponents at z = 0, 1, ∞, from the sympy derivation."""
-    from ..equations.transforms import riemann_exponents
+    """(sum, difference²) of the two exponents at z = 0, 1, ∞, from the sympy derivation.
 
-    ex = riemann_exponents()
+    Read from the generated ``_riemann.py`` (the derivation itself takes tens of seconds).
+    """
+    from ..equations.transforms import stored_riemann_exponents
+
+    ex = stored_riemann_exponents()
     out = []
     for point in ("0", "1", "infinity"):
         r1, r2 = ex[point]
