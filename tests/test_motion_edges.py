@@ -210,7 +210,7 @@ def test_the_time_to_fall_flat_is_a_new_key_after_the_others(capsys):
 
     from heundisk.cli.motion import SUMMARY_KEYS
 
-    assert SUMMARY_KEYS[-1] == "time_to_flat"
+    assert SUMMARY_KEYS[15] == "time_to_flat"  # new keys come after it (issue 22)
     main(
         [
             "motion",

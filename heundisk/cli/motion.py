@@ -46,6 +46,15 @@ SUMMARY_KEYS = (
     "contact_displacement_x1",
     "contact_displacement_x2",
     "time_to_flat",
+    "mean_precession",
+    "rotation_number_phi",
+    "rotation_number_psi",
+    "resonant",
+    "rosette_centre_x1",
+    "rosette_centre_x2",
+    "rosette_radius",
+    "drift_velocity_x1",
+    "drift_velocity_x2",
 )
 
 
@@ -143,6 +152,12 @@ _SUMMARY_KINDS = {
     "contact_displacement_x1": "length",
     "contact_displacement_x2": "length",
     "normal_force_min": "force",
+    "rosette_centre_x1": "length",
+    "rosette_centre_x2": "length",
+    "rosette_radius": "length",
+    # a length per time whose time is already in the caller's units: rescaled as a length
+    "drift_velocity_x1": "length",
+    "drift_velocity_x2": "length",
 }
 _SERIES_KINDS = {"x1": "length", "x2": "length", "normal_force": "force"}
 
@@ -186,6 +201,7 @@ def _units_meta(units) -> object:
             "t": "s",
             "period": "s",
             "lengths": "m",
+            "drift_velocity": "m/s",
             "energy": "J" if units.mass is not None else "J/kg (no --mass)",
             "forces": "N" if units.mass is not None else "M g (no --mass)",
             "friction_ratio_max": "1",
@@ -252,6 +268,15 @@ def summary_dict(mo, units=None) -> dict:
         "contact_displacement_x1": None if D is None else D.real,
         "contact_displacement_x2": None if D is None else D.imag,
         "time_to_flat": s.time_to_flat,
+        "mean_precession": s.mean_precession,
+        "rotation_number_phi": s.rotation_number_phi,
+        "rotation_number_psi": s.rotation_number_psi,
+        "resonant": s.resonant,
+        "rosette_centre_x1": None if s.rosette_centre is None else s.rosette_centre.real,
+        "rosette_centre_x2": None if s.rosette_centre is None else s.rosette_centre.imag,
+        "rosette_radius": s.rosette_radius,
+        "drift_velocity_x1": None if s.drift_velocity is None else s.drift_velocity.real,
+        "drift_velocity_x2": None if s.drift_velocity is None else s.drift_velocity.imag,
     }
     if units is not None:
         vals = {

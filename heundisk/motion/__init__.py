@@ -17,6 +17,8 @@ Modules (each named after its concept):
     The motion at given times, and the summary of a state.
 ``forces``
     The normal force and the friction the rolling needs, along the motion.
+``rosette``
+    The contact path over many periods: its centre, radius and mean velocity (drift).
 
 Examples
 --------

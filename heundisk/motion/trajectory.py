@@ -77,6 +77,24 @@ class MotionSummary:
     time_to_flat: mpmath.mpf | None = None
     """Kind ``falls_flat`` towards θ = 0 with b = p b1 (q = 0): the time until θ = 0 (finite:
     θ̇ stays finite there); tanh-sinh, two rules agree to dps + 2 digits (*estimated*)."""
+    mean_precession: mpmath.mpf | None = None
+    """Nutation: Δφ/T, the mean precession rate (*estimated*, as Δφ and T)."""
+    rotation_number_phi: mpmath.mpf | None = None
+    """Nutation: Δφ/2π, turns of the precession per nutation (*estimated*, as Δφ)."""
+    rotation_number_psi: mpmath.mpf | None = None
+    """Nutation: Δψ/2π, turns of the spin per nutation (*estimated*, as Δψ)."""
+    resonant: bool | None = None
+    """Nutation: Δφ ∈ 2πZ to dps digits (:mod:`heundisk.motion.rosette`): the rosette drifts."""
+    rosette_centre: mpmath.mpc | None = None
+    """Nutation off resonance: c = D/(1 − e^{iΔφ}), the point the contact path turns about
+    (its distance from c is bounded for all time); *estimated*, to dps digits of |c| (the
+    quadratures are redone at more digits near resonance). None at resonance."""
+    rosette_radius: mpmath.mpf | None = None
+    """Nutation off resonance: |c|, the radius of the circle through the contact points at
+    t = kT (*estimated*, as c). None at resonance."""
+    drift_velocity: mpmath.mpc | None = None
+    """Nutation: the mean velocity lim x(t)/t of the contact point, exactly 0 off resonance
+    (a consequence of the periodicity, not a computed number), D/T at resonance (*estimated*)."""
 
 
 @dataclass
@@ -212,6 +230,13 @@ class Motion:
                     "friction_ratio_max",
                     "lifts_off",
                     "time_to_flat",
+                    "mean_precession",
+                    "rotation_number_phi",
+                    "rotation_number_psi",
+                    "resonant",
+                    "rosette_centre",
+                    "rosette_radius",
+                    "drift_velocity",
                 )
             )
             out["theta_min"], out["theta_max"] = tp.theta_min, tp.theta_max
@@ -234,6 +259,7 @@ class Motion:
                     lifts_off=bool(nut.normal_force_min < 0),
                 )
                 errors = dict(nut.error)
+                out.update(self._rotation(nut, nut.period / s, errors))
             elif tp.kind == "steady":
                 N, ratio = self._steady_forces()
                 ratio = floor_ratio(ratio, dps)
@@ -297,6 +323,55 @@ class Motion:
             "theta_max = pi/2: both rims of the thick disk touch the table there (a grazing "
             "contact); the motion is that of the one-rim rolling model"
         ]
+
+    def _rotation(self, nut: Nutation, period, errors: dict) -> dict:
+        """The rotation numbers and the rosette of a nutation (``period`` in the caller's units).
+
+        The centre c = D/(1 − e^{iΔφ}) loses the digits of |Δφ|/|1 − e^{iΔφ}| near resonance:
+        when its estimated error exceeds 10^-(dps+1)|c| the quadratures are redone with that
+        many more digits (once; still short: PrecisionLossError).
+        """
+        from .rosette import rosette
+
+        dps = self.dps
+        two_pi = 2 * mpmath.pi
+        out = {
+            "mean_precession": nut.delta_phi / period,
+            "rotation_number_phi": nut.delta_phi / two_pi,
+            "rotation_number_psi": nut.delta_psi / two_pi,
+        }
+        src, T = nut, period
+        for attempt in range(2):
+            r = rosette(
+                src.displacement,
+                src.delta_phi,
+                T,
+                dps,
+                error_displacement=src.error.get("displacement", 0),
+                error_delta_phi=src.error.get("delta_phi", 0),
+            )
+            wanted = mpmath.mpf(10) ** -(dps + 1) * (r.radius or 0)
+            if r.resonant or r.radius == 0 or r.error <= wanted:
+                break
+            if attempt == 1:
+                raise PrecisionLossError(
+                    f"the centre of the rosette is not known to {dps} digits (Delta phi is "
+                    "too close to a multiple of 2 pi)"
+                )
+            extra = int(mpmath.ceil(mpmath.log10(r.error / wanted))) + 2
+            finer = Motion(self.disk, self.state, g_over_r=self.pot.g_over_r, dps=dps + extra)
+            refined = finer.nutation()
+            if refined is None:
+                raise PrecisionLossError("the refined quadratures are not a nutation")
+            src, T = refined, refined.period / finer.pot.rate_scale(dps + extra + 10)
+        out.update(
+            resonant=r.resonant,
+            rosette_centre=r.centre,
+            rosette_radius=r.radius,
+            drift_velocity=r.drift_velocity,
+        )
+        errors["rosette_centre"] = r.error
+        return out
 
     def _forces_along(self, pieces):
         from .forces import contact_forces, extremum_along
