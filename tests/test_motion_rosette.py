@@ -194,3 +194,26 @@ def test_json_keys_and_the_si_drift_in_metres_per_second(capsys):
         for key in ("drift_velocity_x1", "drift_velocity_x2"):
             want = mpmath.mpf(str(d[key])) * mpmath.mpf(r) * rate  # r/T: metres per second
             assert abs(mpmath.mpf(str(s[key])) - want) < 1e-10 * abs(want), key
+
+
+@pytest.mark.slow  # mpmath's Taylor integrator at 30 digits, a few periods (about 30 s)
+@pytest.mark.parametrize("case", [TOY, WOBBLE], ids=["toy", "wobble"])
+def test_rosette_against_the_30_digit_taylor_integration(case):
+    # tests/_motion_reference.py: mpmath.odefun on the Newton-Euler equations at 30 digits; the
+    # summary at 25 digits (its centre good to about 10^-24 of |c| ~ 10): 10^-22 leaves 100
+    from _motion_reference import trajectory
+
+    disk, state = case
+    s = Motion(disk, MotionState(*state), dps=25).summary()
+    with mpmath.workdps(30):
+        th0 = mpmath.pi / 2 if state[0] == "pi/2" else mpmath.mpf(state[0])
+        f = trajectory(disk, th0, *(Fraction(x) for x in state[1:]))
+        for k in (1, 2, 3):
+            y = f(k * s.period)
+            x = mpmath.mpc(y[6], y[7])
+            if s.resonant:
+                want = k * s.contact_displacement
+            else:
+                want = s.rosette_centre * (1 - mpmath.expj(k * s.delta_phi))
+            err = abs(x - want)
+            assert err < mpmath.mpf(10) ** -22 * max(abs(want), 1), (k, mpmath.nstr(err, 5))
