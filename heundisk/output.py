@@ -273,6 +273,8 @@ def format_for_output(fmt: str | None, path: str | None, default: str = "csv") -
 def table_to_numpy(table, dtype: object = float):
     """The columns theta, b, db_dtheta, v0 of a :class:`~heundisk.Table`, shape (n, 4).
 
+    The same as ``table.to_numpy(dtype)`` (the result protocol, :mod:`heundisk.results`).
+
     Parameters
     ----------
     table : Table
@@ -294,28 +296,16 @@ def table_to_numpy(table, dtype: object = float):
     >>> mpmath.nstr(m[0, 1], 30)  # b1(π/2) of the thin disk, 30 digits
     '2.93812919290798471047475544462'
     """
-    import mpmath
-    import numpy as np
-
-    columns = [table.theta, table.b, table.db_dtheta, table.v0]
-    if dtype is float or dtype == np.float64:
-        return np.array([[float(x) for x in col] for col in columns], dtype=np.float64).T.copy()
-    if dtype is object:
-        with mpmath.workdps(table.dps):
-            cells = [[+x for x in col] for col in columns]
-        out = np.empty((len(table.theta), 4), dtype=object)
-        for j, col in enumerate(cells):
-            out[:, j] = col
-        return out
-    raise ParameterError("dtype", repr(dtype), "float or object")
+    return table.to_numpy(dtype)
 
 
 def table_to_pandas(table, exact: bool = False):
     """A :class:`~heundisk.Table` as a pandas DataFrame, columns theta, b, db_dtheta, v0.
 
+    The same as ``table.to_pandas(exact)`` (the result protocol, :mod:`heundisk.results`).
     Needs the optional extra: ``pip install 'heundisk[pandas]'``. ``exact=False`` gives float64
     columns; ``exact=True`` object columns of mpmath.mpf rounded to ``table.dps`` digits. The
-    provenance (disk, solution, method, dps) is in ``DataFrame.attrs``.
+    provenance (disk, solution, method, dps, guarantee, units) is in ``DataFrame.attrs``.
 
     Raises
     ------
@@ -329,24 +319,7 @@ def table_to_pandas(table, exact: bool = False):
     >>> list(df.columns)  # doctest: +SKIP
     ['theta', 'b', 'db_dtheta', 'v0']
     """
-    try:
-        import pandas as pd
-    except ImportError:
-        raise ImportError(
-            "Table.to_pandas needs pandas, an optional extra: pip install 'heundisk[pandas]'"
-        ) from None
-    data = table_to_numpy(table, object if exact else float)
-    df = pd.DataFrame({c: data[:, j] for j, c in enumerate(COLUMNS)})
-    sol = table.solution
-    df.attrs.update(
-        {
-            "disk": table.disk.describe(),
-            "solution": sol if isinstance(sol, str) else sol.describe(),
-            "method": table.method,
-            "dps": table.dps,
-        }
-    )
-    return df
+    return table.to_pandas(exact)
 
 
 def render(

@@ -24,8 +24,8 @@ KEPT = {
     # `python -m heundisk`: the CLI's exit status
     ("__main__.py", "SystemExit"),
     # to_pandas without pandas installed: the Python convention for a missing optional
-    # dependency (cli18 owns output.py)
-    ("output.py", "ImportError"),
+    # dependency (the one to_pandas of every result, in the result protocol)
+    ("results.py", "ImportError"),
     # the exact tilt parser's internal signals (a degree above the cap, a division by zero, an
     # unsupported node), caught in tilt._read and re-raised as one ParameterError
     ("tilt.py", "OverflowError"),

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import MutableMapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import flint
 import mpmath
@@ -19,6 +19,7 @@ from mpmath.libmp import dps_to_prec, from_man_exp
 from ..core.balls import mid_and_error
 from ..core.numbers import decimal_string
 from ..parameters import Disk
+from ..results import Rows, units_description
 from ..state import InitialState
 from ..tilt import format_tilt
 
@@ -32,14 +33,62 @@ __all__ = ["COLUMNS", "Float64Table", "Table"]
 COLUMNS = ("b", "db_dtheta", "v0")
 
 
-@dataclass
-class Table:
+def _solution_text(solution: object) -> object:
+    if isinstance(solution, InitialState):
+        return solution.describe()
+    return solution
+
+
+class _SolveResult(Rows):
+    """What :class:`Table` and :class:`Float64Table` share: the columns and provenance."""
+
+    column_names = ("theta", *COLUMNS)  # type: ignore[assignment]
+
+    def provenance(self) -> dict[str, object]:
+        """Disk, solution, method, dps, guarantee and units: ``DataFrame.attrs``."""
+        t: Any = self
+        return {
+            "disk": t.disk.describe(),
+            "solution": _solution_text(t.solution),
+            "method": t.method,
+            "dps": t.dps,
+            "guarantee": t.guarantee,
+            "units": units_description(getattr(t, "units", None)),
+        }
+
+    def _header(self) -> str:
+        t: Any = self
+        sol = t.solution if isinstance(t.solution, str) else t.solution.describe()
+        return (
+            f"{type(self).__name__}(disk={t.disk.name or t.disk!r}, solution={sol!r}, method={t.method!r}, "
+            f"dps={t.dps}, guarantee={t.guarantee!r}, {len(self)} rows)"
+        )
+
+
+@dataclass(repr=False)
+class Table(_SolveResult):
     """Values of one solution on a grid of tilts, each correct to ``dps`` significant digits.
 
     The lists hold the midpoints of the balls at the working precision (``dps`` plus guard
     digits); :meth:`rows` rounds them once to ``dps`` digits. ``errors`` holds, per column, an
     upper bound of the absolute error of each midpoint, worth what ``guarantee`` says; a table made
     by :func:`solve` forms it from its balls on first access (a mapping like a dict).
+
+    A result of the protocol of :mod:`heundisk.results`: ``len(t)`` rows, the named columns
+    ``t.theta``, ``t.b``, ``t.db_dtheta``, ``t.v0`` (lists of mpf), rows by iteration,
+    :meth:`to_numpy`, :meth:`to_pandas`, and ``np.asarray(t)`` the float64 array.
+
+    Examples
+    --------
+    >>> from heundisk import Disk, solve
+    >>> t = solve(Disk.euler_toy(), ["1.2", "pi/2"], dps=12)
+    >>> len(t), t.to_numpy().shape
+    (2, (2, 4))
+    >>> t  # doctest: +NORMALIZE_WHITESPACE
+    Table(disk='euler-toy', solution='regular', method='heun', dps=12, guarantee='proven', 2 rows)
+      theta          b              db_dtheta      v0
+      1.2            1.95276231124  2.0867751133   1.29915596611
+      1.57079632679  3.10661940066  4.49988207467  2.7617832698
     """
 
     disk: Disk
@@ -54,25 +103,15 @@ class Table:
     guarantee: str = "estimated"
     errors: MutableMapping[str, list[mpmath.mpf]] = field(default_factory=dict)
 
-    def to_numpy(self, dtype: object = float):
-        """The columns theta, b, db_dtheta, v0 as an (n, 4) numpy array.
-
-        ``dtype=float`` gives float64 (each value rounded once from the working precision);
-        ``dtype=object`` gives mpmath.mpf values rounded to ``dps`` digits, every digit correct.
-        See :func:`heundisk.output.table_to_numpy`.
-        """
-        from ..output import table_to_numpy
-
-        return table_to_numpy(self, dtype)
-
-    def to_pandas(self, exact: bool = False):
-        """A pandas DataFrame of the columns (needs ``pip install 'heundisk[pandas]'``).
-
-        See :func:`heundisk.output.table_to_pandas`.
-        """
-        from ..output import table_to_pandas
-
-        return table_to_pandas(self, exact)
+    def _row_text(self, i: int) -> tuple[str, ...]:
+        n, planar = self.dps, self.disk.e == 0
+        s = decimal_string
+        return (
+            format_tilt(self.theta[i], n, planar),
+            s(self.b[i], n),
+            s(self.db_dtheta[i], n),
+            s(self.v0[i], n),
+        )
 
     def rows(self) -> list[tuple[str, str, str, str]]:
         """The table as strings rounded to ``dps`` significant digits."""
@@ -119,8 +158,8 @@ def _printed_error(mid: mpmath.mpf, rad: mpmath.mpf, dps: int) -> str:
         return mpmath.nstr(total * (1 + mpmath.mpf(10) ** -2), 3)
 
 
-@dataclass(frozen=True, eq=False)
-class Float64Table:
+@dataclass(frozen=True, eq=False, repr=False)
+class Float64Table(_SolveResult):
     """b, db/dθ and v0 of one solution in float64, as numpy arrays of the shape of ``theta``.
 
     What :func:`heundisk.solve` returns with ``dps=None`` (the ``float64`` method of
@@ -134,6 +173,13 @@ class Float64Table:
     >>> t = solve(Disk.euler_toy(), np.linspace(0.1, np.pi / 2, 5), dps=None)
     >>> t.b.dtype, t.b.shape, len(t), t.guarantee
     (dtype('float64'), (5,), 5, 'estimated')
+
+    The result protocol of :mod:`heundisk.results`: rows by iteration (ravelled),
+    ``to_numpy()`` of shape ``(len(t), 4)``, ``to_numpy(dtype=object)`` the exact binary values
+    as mpf, :meth:`to_pandas`.
+
+    >>> t.to_numpy().shape, t.to_pandas().attrs["method"]
+    ((5, 4), 'heun')
     """
 
     disk: Disk
@@ -148,6 +194,12 @@ class Float64Table:
 
     def __len__(self) -> int:
         return int(self.theta.size)
+
+    def _column(self, name: str) -> list:
+        return getattr(self, name).ravel().tolist()
+
+    def _row_text(self, i: int) -> tuple[str, ...]:
+        return tuple(repr(float(self._column(c)[i])) for c in self.column_names)
 
     def rows(self) -> list[tuple[str, str, str, str]]:
         """The table as strings, each float with 17 significant digits (it reads back exactly)."""
