@@ -285,7 +285,9 @@ class Result:
         for i in shown:
             cells.append(["..."] * len(self.column_names) if i is None else list(self._row_text(i)))
         widths = [max(len(r[j]) for r in cells) for j in range(len(cells[0]))]
-        lines = ["  " + "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in cells]
+        lines = [
+            "  " + "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in cells
+        ]
         return "\n".join(line.rstrip() for line in lines)
 
 

@@ -17,8 +17,9 @@ series' own accuracy is the estimated error of the quadratures.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 import mpmath
 import numpy as np
@@ -26,21 +27,61 @@ import numpy as np
 from ..core.balls import mpf_from_fraction
 from ..errors import MotionKindError, ParameterError, PrecisionLossError
 from ..parameters import Disk
+from ..results import Record, Rows, format_value
 from ..state import InitialState
 from .potential import EffectivePotential, read_theta0
 from .quadrature import Nutation, _bounce, nutation, time_to_end
 from .series import horner_np
 from .turning_points import turning_points
 
-__all__ = ["COLUMNS", "RATES", "Motion", "MotionSummary", "TimeSeries"]
+__all__ = ["COLUMNS", "RATES", "SUMMARY_COLUMNS", "Motion", "MotionSummary", "TimeSeries"]
 
 COLUMNS = ("t", "theta", "theta_dot", "phi", "psi", "x1", "x2", "normal_force")
 RATES = ("phi_dot", "psi_dot")
 """Columns a :class:`TimeSeries` has besides :data:`COLUMNS`: φ̇ = b(θ(t)), ψ̇ = v0(θ(t))."""
 
+SUMMARY_COLUMNS = (
+    "energy",
+    "theta_min",
+    "theta_max",
+    "period",
+    "delta_phi",
+    "delta_psi",
+    "normal_force_min",
+    "friction_ratio_max",
+    "kind",
+    "lifts_off",
+    "time_to_theta_min",
+    "time_to_theta_max",
+    "time_to_end",
+    "contact_displacement_x1",
+    "contact_displacement_x2",
+    "time_to_flat",
+    "mean_precession",
+    "rotation_number_phi",
+    "rotation_number_psi",
+    "resonant",
+    "rosette_centre_x1",
+    "rosette_centre_x2",
+    "rosette_radius",
+    "drift_velocity_x1",
+    "drift_velocity_x2",
+)
+"""The columns of a :class:`MotionSummary` (those of ``heundisk motion``'s summary)."""
 
-@dataclass
-class MotionSummary:
+
+def _part(name: str, imag: bool) -> property:
+    """The real (x1) or imaginary (x2) part of the complex field `name`, None if undefined."""
+
+    def get(self: object) -> mpmath.mpf | None:
+        z = getattr(self, name)
+        return None if z is None else (z.imag if imag else z.real)
+
+    return property(get, doc=f"The {'x2' if imag else 'x1'} component of ``{name}``.")
+
+
+@dataclass(repr=False)
+class MotionSummary(Record):
     """What one state does (values at ``dps`` digits, in the caller's units; None if undefined).
 
     ``lifts_off`` is True when the normal force becomes negative somewhere: the rolling model does
@@ -56,7 +97,24 @@ class MotionSummary:
     include the θ → 0 limit of the forces in closed form (:meth:`Motion._flat_limit`): the
     ratio grows towards the face, and its supremum is that limit (*checked*: the sampled path
     ends below it; not proven for every disk).
+
+    A one-row result of the protocol of :mod:`heundisk.results`: the columns
+    :data:`SUMMARY_COLUMNS` (a complex field as its two real components, e.g.
+    ``contact_displacement_x1``, ``contact_displacement_x2``), ``len(s) == 1``,
+    :meth:`to_numpy` (every column but ``kind``; ``lifts_off`` as 1.0/0.0, an undefined value
+    nan) and :meth:`to_pandas` (one row; ``errors`` and the state in ``attrs``).
+
+    Examples
+    --------
+    >>> from heundisk import Disk, InitialState
+    >>> s = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0), dps=8).summary()
+    >>> len(s), s.to_numpy().shape, s.to_pandas()["kind"][0]
+    (1, (1, 24), 'nutation')
+    >>> s  # doctest: +ELLIPSIS
+    MotionSummary(kind='nutation', energy=..., period=2.933892, ..., dps=8, errors={...})
     """
+
+    text_columns = frozenset({"kind"})
 
     kind: str
     energy: mpmath.mpf
@@ -95,11 +153,56 @@ class MotionSummary:
     drift_velocity: mpmath.mpc | None = None
     """Nutation: the mean velocity lim x(t)/t of the contact point, exactly 0 off resonance
     (a consequence of the periodicity, not a computed number), D/T at resonance (*estimated*)."""
+    meta: dict[str, object] = field(default_factory=dict, compare=False)
+    """Provenance (disk, state, units), for ``DataFrame.attrs``."""
+
+    @property
+    def column_names(self) -> tuple[str, ...]:  # type: ignore[override]
+        """:data:`SUMMARY_COLUMNS`."""
+        return SUMMARY_COLUMNS
+
+    # the complex fields as the two real columns of the summary (x1, x2: the table's axes)
+    contact_displacement_x1 = _part("contact_displacement", False)
+    contact_displacement_x2 = _part("contact_displacement", True)
+    rosette_centre_x1 = _part("rosette_centre", False)
+    rosette_centre_x2 = _part("rosette_centre", True)
+    drift_velocity_x1 = _part("drift_velocity", False)
+    drift_velocity_x2 = _part("drift_velocity", True)
+
+    def provenance(self) -> dict[str, object]:
+        """dps, guarantee, the estimated errors (3 digits) and :attr:`meta`."""
+        errors = {k: format_value(v, 3) for k, v in self.errors.items()}
+        out: dict[str, object] = {"dps": self.dps, "guarantee": "estimated", "errors": errors}
+        return {**out, **self.meta}
+
+    def _repr_fields(self) -> dict[str, object]:
+        # the kind first; undefined values and the provenance left out (short)
+        fields: dict[str, object] = {"kind": self.kind}
+        for name, value in super()._repr_fields().items():
+            if value is not None and name not in ("kind", "meta"):
+                fields[name] = value
+        return fields
 
 
-@dataclass
-class TimeSeries:
-    """The motion at given times: a list of mpf per column of :data:`COLUMNS` and :data:`RATES`."""
+@dataclass(repr=False)
+class TimeSeries(Rows):
+    """The motion at given times: a list of mpf per column of :data:`COLUMNS` and :data:`RATES`.
+
+    A result of the protocol of :mod:`heundisk.results`: ``len(ts)`` rows (one per time kept),
+    the named columns ``ts.t``, ``ts.theta``, ``ts.psi_dot``, ... (lists of mpf; also
+    ``ts.columns[name]``), rows by iteration, :meth:`to_numpy` of shape ``(len(ts), 10)`` and
+    :meth:`to_pandas`.
+
+    Examples
+    --------
+    >>> from heundisk import Disk, InitialState
+    >>> mo = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0), dps=8)
+    >>> ts = mo.at(["0", "1.5"])
+    >>> len(ts), mpmath.nstr(ts.theta[0], 8), ts.to_numpy().shape
+    (2, '1.0', (2, 10))
+    >>> len(mo.at(1.5))  # a scalar time: one row
+    1
+    """
 
     columns: dict[str, list]
     dps: int
@@ -107,6 +210,39 @@ class TimeSeries:
     """Where the series stops (kind ``reaches_upright``: the time θ reaches π/2), else None.
 
     Only the requested times t ≤ ``event_time`` have rows (in the order given)."""
+    meta: dict[str, object] = field(default_factory=dict, compare=False)
+    """Provenance (disk, state, units), for ``DataFrame.attrs``."""
+
+    @property
+    def column_names(self) -> tuple[str, ...]:  # type: ignore[override]
+        """:data:`COLUMNS` then :data:`RATES`."""
+        return tuple(self.columns)
+
+    def _column(self, name: str) -> list:
+        return self.columns[name]
+
+    def __getattr__(self, name: str) -> Any:
+        # the named columns ts.theta, ts.t, ...; only called when the usual lookup fails
+        columns = self.__dict__.get("columns")
+        if columns is not None and not name.startswith("_") and name in columns:
+            return columns[name]
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    def provenance(self) -> dict[str, object]:
+        """dps, guarantee, ``event_time`` and :attr:`meta`."""
+        out: dict[str, object] = {"dps": self.dps, "guarantee": "estimated"}
+        out["event_time"] = (
+            None if self.event_time is None else format_value(self.event_time, self.dps)
+        )
+        return {**out, **self.meta}
+
+    def _header(self) -> str:
+        event = (
+            ""
+            if self.event_time is None
+            else f", event_time={format_value(self.event_time, self.dps)}"
+        )
+        return f"TimeSeries(dps={self.dps}, {len(self)} rows{event})"
 
     def rows(self) -> list[tuple[str, ...]]:
         """The series as strings with ``dps`` significant digits."""
@@ -294,6 +430,7 @@ class Motion:
                 energy=tp.energy * G,
                 dps=dps,
                 errors=errors,
+                meta=self._meta(),
                 **out,
             )
         self._summary = summary
@@ -432,13 +569,24 @@ class Motion:
             N, fu, fn = contact_forces(self.pot, tp.theta0, 0, b, v, self._work)
             return N, (mpmath.sqrt(fu**2 + fn**2) / N if N > 0 else None)
 
-    def at(self, times: Sequence[object]) -> TimeSeries:
+    def _meta(self) -> dict[str, object]:
+        from ..results import units_description
+
+        return {
+            "disk": self.disk.describe(),
+            "state": self.state.describe(),
+            "units": units_description(
+                getattr(self, "units", None), getattr(self.pot, "g_over_r", 1)
+            ),
+        }
+
+    def at(self, times: object) -> TimeSeries:
         """The motion at the given times (in the caller's units; φ = ψ = 0, x = 0 at t = 0).
 
         Parameters
         ----------
-        times : sequence of str or number
-            Non-negative finite times.
+        times : str, number, or sequence (or 1-d array) of them
+            Non-negative finite times; a scalar gives one row.
 
         Returns
         -------
@@ -456,6 +604,10 @@ class Motion:
         """
         from ..core.numbers import to_fraction
 
+        if isinstance(times, str) or not isinstance(times, Iterable):
+            times = [times]  # a scalar time: one row
+        elif getattr(times, "ndim", 1) == 0:
+            times = [times[()]]  # type: ignore[index]  # a numpy 0-d array
         tp = self._turning()
         dps = self.dps
         work = self._work + 10
@@ -498,7 +650,9 @@ class Motion:
             cols["t"] = ts
             for key in ("theta_dot", "phi_dot", "psi_dot"):
                 cols[key] = [x * s for x in cols[key]]
-        return TimeSeries({c: cols[c] for c in (*COLUMNS, *RATES)}, dps, event_time)
+        return TimeSeries(
+            {c: cols[c] for c in (*COLUMNS, *RATES)}, dps, event_time, meta=self._meta()
+        )
 
     def event_path(self):
         """The Chebyshev series of the way to θ = π/2 (kind ``reaches_upright``), else None.
