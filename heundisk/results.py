@@ -53,9 +53,9 @@ from typing import Any, ClassVar
 
 import mpmath
 
-from .errors import ParameterError
+from .errors import InternalError, ParameterError
 
-__all__ = ["Record", "Result", "Rows", "format_value", "units_description"]
+__all__ = ["Record", "Result", "Rows", "format_value", "rows_text", "units_description"]
 
 _DIMENSIONLESS = "dimensionless (r = g = M = 1)"
 
@@ -85,6 +85,11 @@ def format_value(x: object, dps: int | None) -> str:
     if hasattr(x, "dtype") and hasattr(x, "item"):  # a numpy scalar
         return format_value(x.item(), dps)
     return repr(x) if isinstance(x, str) else str(x)
+
+
+def rows_text(n: int) -> str:
+    """``"1 row"``, ``"2 rows"``: the size in a repr's header."""
+    return "1 row" if n == 1 else f"{n} rows"
 
 
 def units_description(units: object = None, g_over_r: object = 1) -> str:
@@ -137,7 +142,7 @@ def _as_mpf(x: object, dps: int | None) -> object:
         with mpmath.workprec(max(53, mpmath.mp.prec)):
             return +mpmath.mpf(float(x))  # type: ignore[arg-type]
     with mpmath.workdps(dps):
-        return +mpmath.mpf(x)  # type: ignore[arg-type]
+        return +mpmath.mpf(x)
 
 
 class Result:
@@ -153,7 +158,7 @@ class Result:
     @property
     def column_names(self) -> tuple[str, ...]:
         """The names of the columns, in order."""
-        raise NotImplementedError
+        raise InternalError(f"{type(self).__name__} does not name its columns")
 
     def column(self, name: str) -> Sequence[Any]:
         """The values of column `name`, one per row."""
@@ -298,7 +303,7 @@ class Rows(Result):
         key = (type(self).__name__, self.column_names)
         row = _ROW_TYPES.get(key)
         if row is None:
-            row = _ROW_TYPES[key] = namedtuple(f"{type(self).__name__}Row", self.column_names)  # type: ignore[misc]
+            row = _ROW_TYPES[key] = namedtuple(f"{type(self).__name__}Row", self.column_names)
         return row
 
     def __iter__(self) -> Iterator[Any]:
@@ -307,7 +312,7 @@ class Rows(Result):
         return (row(*values) for values in zip(*columns, strict=True))
 
     def _header(self) -> str:
-        return f"{type(self).__name__}({len(self)} rows)"
+        return f"{type(self).__name__}({rows_text(len(self))})"
 
     def __repr__(self) -> str:
         return self._header() + ("\n" + self._table_text() if len(self) else "")

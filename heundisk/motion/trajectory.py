@@ -27,7 +27,7 @@ import numpy as np
 from ..core.balls import mpf_from_fraction
 from ..errors import MotionKindError, ParameterError, PrecisionLossError
 from ..parameters import Disk
-from ..results import Record, Rows, format_value
+from ..results import Record, Rows, format_value, rows_text
 from ..state import InitialState
 from .potential import EffectivePotential, read_theta0
 from .quadrature import Nutation, _bounce, nutation, time_to_end
@@ -157,7 +157,7 @@ class MotionSummary(Record):
     """Provenance (disk, state, units), for ``DataFrame.attrs``."""
 
     @property
-    def column_names(self) -> tuple[str, ...]:  # type: ignore[override]
+    def column_names(self) -> tuple[str, ...]:
         """:data:`SUMMARY_COLUMNS`."""
         return SUMMARY_COLUMNS
 
@@ -214,7 +214,7 @@ class TimeSeries(Rows):
     """Provenance (disk, state, units), for ``DataFrame.attrs``."""
 
     @property
-    def column_names(self) -> tuple[str, ...]:  # type: ignore[override]
+    def column_names(self) -> tuple[str, ...]:
         """:data:`COLUMNS` then :data:`RATES`."""
         return tuple(self.columns)
 
@@ -226,7 +226,7 @@ class TimeSeries(Rows):
         columns = self.__dict__.get("columns")
         if columns is not None and not name.startswith("_") and name in columns:
             return columns[name]
-        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        return object.__getattribute__(self, name)  # the usual AttributeError
 
     def provenance(self) -> dict[str, object]:
         """dps, guarantee, ``event_time`` and :attr:`meta`."""
@@ -242,7 +242,7 @@ class TimeSeries(Rows):
             if self.event_time is None
             else f", event_time={format_value(self.event_time, self.dps)}"
         )
-        return f"TimeSeries(dps={self.dps}, {len(self)} rows{event})"
+        return f"TimeSeries(dps={self.dps}, {rows_text(len(self))}{event})"
 
     def rows(self) -> list[tuple[str, ...]]:
         """The series as strings with ``dps`` significant digits."""

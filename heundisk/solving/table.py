@@ -19,7 +19,7 @@ from mpmath.libmp import dps_to_prec, from_man_exp
 from ..core.balls import mid_and_error
 from ..core.numbers import decimal_string
 from ..parameters import Disk
-from ..results import Rows, units_description
+from ..results import Rows, rows_text, units_description
 from ..state import InitialState
 from ..tilt import format_tilt
 
@@ -42,7 +42,7 @@ def _solution_text(solution: object) -> object:
 class _SolveResult(Rows):
     """What :class:`Table` and :class:`Float64Table` share: the columns and provenance."""
 
-    column_names = ("theta", *COLUMNS)  # type: ignore[assignment]
+    column_names = ("theta", *COLUMNS)
 
     def provenance(self) -> dict[str, object]:
         """Disk, solution, method, dps, guarantee and units: ``DataFrame.attrs``."""
@@ -58,10 +58,11 @@ class _SolveResult(Rows):
 
     def _header(self) -> str:
         t: Any = self
-        sol = t.solution if isinstance(t.solution, str) else t.solution.describe()
+        sol = _solution_text(t.solution)
+        disk = t.disk.name or t.disk
         return (
-            f"{type(self).__name__}(disk={t.disk.name or t.disk!r}, solution={sol!r}, method={t.method!r}, "
-            f"dps={t.dps}, guarantee={t.guarantee!r}, {len(self)} rows)"
+            f"{type(self).__name__}(disk={disk!r}, solution={sol!r}, method={t.method!r}, "
+            f"dps={t.dps}, guarantee={t.guarantee!r}, {rows_text(len(self))})"
         )
 
 

@@ -39,9 +39,10 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import Any, overload
 
 import flint
 import mpmath
@@ -61,12 +62,14 @@ from ..errors import (
     UndecidedSignError,
 )
 from ..parameters import Disk
+from ..results import Record, Rows, rows_text, units_description
 from ..tilt import exact_form, parse_theta, theta_ball
 from . import _closed_forms as F
 
 __all__ = [
     "NoSteadyMotionError",
     "SteadyMotion",
+    "SteadyMotions",
     "centre_of_mass_at_rest",
     "critical_spin",
     "from_b",
@@ -79,9 +82,23 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
-class SteadyMotion:
+@dataclass(frozen=True, repr=False)
+class SteadyMotion(Record):
     r"""One steady motion: tilt, rates, nutation ω² and the circles it traces.
+
+    A one-row result of the protocol of :mod:`heundisk.results` (the columns :data:`COLUMNS`,
+    ``stable`` as 1.0/0.0 in :meth:`to_numpy`); its repr shows every number at ``dps`` digits,
+    the digits it carries.
+
+    Examples
+    --------
+    >>> from heundisk import Disk
+    >>> m = from_b(Disk.euler_toy(), "1.2", "0.8", dps=12)
+    >>> m  # doctest: +NORMALIZE_WHITESPACE
+    SteadyMotion(theta=1.2, b=0.8, v0=-0.334723451773, omega2=0.0021886608723,
+                 contact_radius=0.418404314716, cm_radius=0.2113864079, g_over_r=1.0, dps=12)
+    >>> m.to_numpy().shape, bool(m.to_pandas()["stable"][0])
+    ((1, 7), True)
 
     Attributes
     ----------
@@ -123,6 +140,16 @@ class SteadyMotion:
         """Time of one revolution, 2π/|b| (``inf`` for straight rolling)."""
         with mpmath.workdps(self.dps):
             return mpmath.inf if self.b == 0 else 2 * mpmath.pi / abs(self.b)
+
+    @property
+    def column_names(self) -> tuple[str, ...]:
+        """:data:`COLUMNS`."""
+        return tuple(COLUMNS)
+
+    def provenance(self) -> dict[str, object]:
+        """dps, guarantee (proven) and units: ``DataFrame.attrs``."""
+        units = units_description(getattr(self, "units", None), self.g_over_r)
+        return {"dps": self.dps, "guarantee": "proven", "units": units}
 
     def cells(self) -> list[str]:
         """The CLI row ``theta,b,v0,omega2,stable,contact_radius,cm_radius`` as strings."""
@@ -301,6 +328,89 @@ def _good(z: flint.arb | str, dps: int) -> bool:
     return isinstance(z, str) or certifies(z, dps + 1)
 
 
+class SteadyMotions(Rows, Sequence[SteadyMotion]):
+    """The steady motions of one question (:func:`from_v0`, :func:`from_circle`, ...), by b.
+
+    A sequence of :class:`SteadyMotion` (``ms[0]``, ``len(ms)``, iteration, slices; equal to a
+    list or tuple of the same motions) and a result of the protocol of :mod:`heundisk.results`:
+    the named columns ``ms.theta``, ``ms.b``, ``ms.v0``, ... (lists), :meth:`to_numpy` of shape
+    ``(len(ms), 7)`` and :meth:`to_pandas` (one row per motion; the disk in ``attrs``).
+
+    Examples
+    --------
+    >>> from heundisk import Disk
+    >>> ms = from_v0(Disk.euler_toy(), "1.2", -3, dps=8)
+    >>> len(ms), [mpmath.nstr(b, 8) for b in ms.b], ms[0].stable
+    (2, ['0.047462179', '15.210597'], True)
+    >>> ms  # doctest: +NORMALIZE_WHITESPACE
+    SteadyMotions(disk='euler-toy', dps=8, 2 rows)
+      theta  b            v0    omega2      stable  contact_radius  cm_radius
+      1.2    0.047462179  -3.0  19.562128  True    63.208223       63.001205
+      1.2    15.210597    -3.0  223.35666  True    0.19723091      0.0097869954
+    >>> ms.to_numpy().shape, list(ms.to_pandas()["stable"])
+    ((2, 7), [True, True])
+    """
+
+    def __init__(self, motions: Iterable[SteadyMotion], disk: Disk | None = None) -> None:
+        self._motions = tuple(motions)
+        self.disk = disk
+
+    @property
+    def column_names(self) -> tuple[str, ...]:
+        """:data:`COLUMNS`."""
+        return tuple(COLUMNS)
+
+    @property
+    def dps(self) -> int | None:
+        """The digits of the motions (None for none)."""
+        return self._motions[0].dps if self._motions else None
+
+    def _column(self, name: str) -> list:
+        return [getattr(m, name) for m in self._motions]
+
+    def __getattr__(self, name: str) -> Any:
+        # the named columns ms.theta, ms.b, ...; only called when the usual lookup fails
+        if not name.startswith("_") and name in COLUMNS:
+            return self._column(name)
+        return object.__getattribute__(self, name)  # the usual AttributeError
+
+    def __len__(self) -> int:
+        return len(self._motions)
+
+    def __iter__(self) -> Iterator[SteadyMotion]:
+        return iter(self._motions)
+
+    @overload
+    def __getitem__(self, i: int) -> SteadyMotion: ...
+
+    @overload
+    def __getitem__(self, i: slice) -> SteadyMotions: ...
+
+    def __getitem__(self, i: int | slice) -> SteadyMotion | SteadyMotions:
+        if isinstance(i, slice):
+            return SteadyMotions(self._motions[i], self.disk)
+        return self._motions[i]
+
+    def __eq__(self, other: object) -> bool:
+        if isinstance(other, SteadyMotions | list | tuple):
+            return list(self._motions) == list(other)
+        return NotImplemented
+
+    def __hash__(self) -> int:
+        return hash(self._motions)
+
+    def provenance(self) -> dict[str, object]:
+        """Disk, dps, guarantee (proven) and units: ``DataFrame.attrs``."""
+        out: dict[str, object] = {} if self.disk is None else {"disk": self.disk.describe()}
+        if self._motions:
+            out.update(self._motions[0].provenance())
+        return out
+
+    def _header(self) -> str:
+        disk = "" if self.disk is None else f"disk={self.disk.name or self.disk!r}, "
+        return f"SteadyMotions({disk}dps={self.dps}, {rows_text(len(self))})"
+
+
 def _motions(rows: list[dict[str, mpmath.mpf]], G: Fraction, dps: int) -> list[SteadyMotion]:
     with mpmath.workdps(dps):
         g = mpf_from_fraction(G)
@@ -378,7 +488,7 @@ def from_b(
 
 def from_v0(
     disk: Disk, theta: object, v0: object, *, g_over_r: object = 1, dps: int = 30
-) -> list[SteadyMotion]:
+) -> SteadyMotions:
     r"""Every steady motion at tilt θ with spin v0: the roots b of :math:`A b^2 + B v_0 b + C G`.
 
     Zero, one or two circles; at the straight-rolling tilt (C = 0) one root is b = 0.
@@ -432,12 +542,12 @@ def from_v0(
         q = -(c.B * V + (root if not (c.B * V < 0) else -root)) / 2
         return [c.motion(q / c.A, V), c.motion(c.C * c.G / q, V)]
 
-    return _motions(_certify(compute, dps), G, dps)
+    return SteadyMotions(_motions(_certify(compute, dps), G, dps), disk)
 
 
 def from_circle(
     disk: Disk, theta: object, contact_radius: object, *, g_over_r: object = 1, dps: int = 30
-) -> list[SteadyMotion]:
+) -> SteadyMotions:
     r"""The steady motions at tilt θ whose contact point runs on a circle of the given radius.
 
     With v0 = σ R b (σ = ±1: the circle's centre on either side of the contact point), the
@@ -492,7 +602,7 @@ def from_circle(
             )
         return rows
 
-    return _motions(_certify(compute, dps), G, dps)
+    return SteadyMotions(_motions(_certify(compute, dps), G, dps), disk)
 
 
 def straight_rolling_tilt(disk: Disk, *, dps: int = 30) -> mpmath.mpf:
@@ -564,7 +674,7 @@ def critical_spin(disk: Disk, *, g_over_r: object = 1, dps: int = 30) -> mpmath.
 
 def centre_of_mass_at_rest(
     disk: Disk, theta: object, *, g_over_r: object = 1, dps: int = 30
-) -> list[SteadyMotion]:
+) -> SteadyMotions:
     r"""The steady motions at tilt θ whose centre of mass does not move (b and -b).
 
     For e = 0 this is :math:`b^2 = g/(\alpha r\sin\theta)`, v0 = -b cos θ (Moffatt's law for the
@@ -593,7 +703,7 @@ def centre_of_mass_at_rest(
             rows.append(row)
         return rows
 
-    return _motions(_certify(compute, dps), G, dps)
+    return SteadyMotions(_motions(_certify(compute, dps), G, dps), disk)
 
 
 def stability_boundary(
