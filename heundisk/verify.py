@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import mpmath
 
 from .errors import DisagreementError, ParameterError
+from .methods import MethodName
 from .output import render
 from .parameters import Disk
 from .solving.front import METHODS, solve
@@ -157,7 +158,7 @@ def compare_methods(
     *,
     solution: str | InitialState = "regular",
     dps: int = 16,
-    methods: Sequence[str] = METHODS,
+    methods: Sequence[MethodName] = METHODS,
 ) -> MethodsReport:
     """Evaluate a solution by every method and count the digits in which they agree.
 
@@ -183,7 +184,9 @@ def compare_methods(
     >>> r.ok, r.min_digits
     (True, 20)
     """
-    tables = {m: solve(disk, thetas, solution=solution, method=m, dps=dps) for m in methods}
+    tables: dict[str, Table] = {
+        m: solve(disk, thetas, solution=solution, method=m, dps=dps) for m in methods
+    }
     first = tables[methods[0]]
     digits = agreement(tables, dps)
     return MethodsReport(disk, solution, dps, tuple(methods), first.theta, digits, tables)

@@ -11,11 +11,20 @@ Examples
 ('estimated', 'float64')
 >>> get("heun").guarantee
 'proven'
+
+:data:`MethodName` is the same names as a ``typing.Literal``, so that a type checker refuses a
+misspelt one (``solve(..., method="heunn")``):
+
+>>> from typing import get_args
+>>> get_args(MethodName) == tuple(REGISTRY)
+True
 """
 
 from __future__ import annotations
 
-from ..errors import ParameterError
+from typing import Literal, get_args
+
+from ..errors import MethodContractError, ParameterError
 from .base import GUARANTEES, BasisValues, Domain, Method, Start, StateValues
 from .float64 import Float64Method
 from .heun import HeunMethod
@@ -29,20 +38,34 @@ __all__ = [
     "BasisValues",
     "Domain",
     "Method",
+    "MethodName",
     "Start",
     "StateValues",
     "get",
 ]
 
-REGISTRY: dict[str, type[Method]] = {
+MethodName = Literal["heun", "hypergeometric", "ode", "float64"]
+"""The name of a registered method, for type checkers: the keys of :data:`REGISTRY`, in order."""
+
+REGISTRY: dict[MethodName, type[Method]] = {
     "heun": HeunMethod,
     "hypergeometric": HypergeometricMethod,
     "ode": OdeMethod,
     "float64": Float64Method,
 }
 
+# one list of names: the Literal and the registry must agree (checked on import, so that a new
+# method cannot be registered without its name reaching the type checker, nor the reverse)
+if get_args(MethodName) != tuple(REGISTRY) or any(c.name != n for n, c in REGISTRY.items()):
+    raise MethodContractError(
+        f"MethodName {get_args(MethodName)} and REGISTRY {tuple(REGISTRY)} (and each class's "
+        "name) must name the same methods in the same order"
+    )
+
 #: The methods that compute in balls at any ``dps`` (all but the float64 one, ``dps=None``'s).
-BALL_METHODS = tuple(name for name, cls in REGISTRY.items() if cls.precision == "balls")
+BALL_METHODS: tuple[MethodName, ...] = tuple(
+    name for name, cls in REGISTRY.items() if cls.precision == "balls"
+)
 
 
 def get(name: str) -> Method:

@@ -62,7 +62,7 @@ from ..core.balls import (
 )
 from ..core.numbers import check_dps, documented_dps
 from ..errors import ParameterError, PrecisionLossError
-from ..methods import BALL_METHODS, REGISTRY, Method, Start
+from ..methods import BALL_METHODS, REGISTRY, Method, MethodName, Start
 from ..methods import get as get_method
 from ..methods.base import UnresolvedValue
 from ..parameters import Disk
@@ -295,15 +295,31 @@ def solve(
     thetas: object,
     *,
     solution: str | InitialState = ...,
-    method: str = ...,
+    method: MethodName = ...,
     dps: int = ...,
 ) -> Table: ...
 
 
 @overload
 def solve(
-    disk: Disk, thetas: object, *, solution: str | InitialState = ..., method: str = ..., dps: None
+    disk: Disk,
+    thetas: object,
+    *,
+    solution: str | InitialState = ...,
+    method: MethodName = ...,
+    dps: None,
 ) -> Float64Table: ...
+
+
+@overload
+def solve(
+    disk: Disk,
+    thetas: object,
+    *,
+    solution: str | InitialState = ...,
+    method: MethodName = ...,
+    dps: int | None,
+) -> Table | Float64Table: ...
 
 
 @documented_dps
@@ -312,7 +328,7 @@ def solve(
     thetas: object,
     *,
     solution: str | InitialState = "regular",
-    method: str = "heun",
+    method: MethodName = "heun",
     dps: int | None = 16,
 ) -> Table | Float64Table:
     """Evaluate a solution of Eq. (21) and its spin v0 on a grid of tilts.
@@ -330,9 +346,10 @@ def solve(
     solution : {"regular", "log"} or InitialState
         b1, b2 (normalised as in :mod:`heundisk.frobenius`), or the particular solution through a
         physical state.
-    method : str
+    method : {"heun", "hypergeometric", "ode", "float64"}
         One of :data:`METHODS` (with ``dps=None``, ``"heun"``, whose float64 method is
-        ``"float64"``, or ``"float64"`` itself).
+        ``"float64"``, or ``"float64"`` itself); typed as
+        :data:`heundisk.methods.MethodName`, so a type checker refuses a misspelt name.
     dps : int or None
         Significant digits wanted in every value; None for the float64 path (numpy arrays,
         :mod:`heundisk.methods.float64`).
@@ -341,7 +358,10 @@ def solve(
     -------
     Table or Float64Table
         With ``guarantee`` the method's and ``errors`` the radii of the balls; a
-        :class:`~heundisk.solving.table.Float64Table` of numpy arrays when ``dps`` is None.
+        :class:`~heundisk.solving.table.Float64Table` of numpy arrays when ``dps`` is None
+        (the type hints say so: ``typing.overload`` on ``dps``). Both follow the result
+        protocol of :mod:`heundisk.results` (``len``, named columns, ``to_numpy``,
+        ``to_pandas``).
 
     Raises
     ------
@@ -477,7 +497,7 @@ def _where(thetas: list, failed: list[int]) -> str:
     return f"{tilt} = {shown}{more}"
 
 
-def _solve_float64(disk: Disk, thetas: object, solution, method: str) -> Float64Table:
+def _solve_float64(disk: Disk, thetas: object, solution, method: MethodName) -> Float64Table:
     """``solve(..., dps=None)``: the method's float64 evaluation (its ``float64_method``)."""
     m = get_method(method)
     if m.precision != "float64":
