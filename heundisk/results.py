@@ -127,11 +127,14 @@ def _check_dtype(dtype: object) -> bool:
     raise ParameterError("dtype", repr(dtype), "float or object")
 
 
-def _as_float(x: object) -> float:
+def _as_float(x: object, dps: int | None = None) -> float:
+    """x as a double; through its `dps`-digit decimal if `dps` is given (``_decimal_floats``)."""
     if x is None:
         return math.nan
     if isinstance(x, mpmath.mpc):
         raise ParameterError("value", repr(x), "a real number (complex values have two columns)")
+    if dps is not None and isinstance(x, mpmath.mpf) and mpmath.isfinite(x):
+        return float(mpmath.nstr(x, dps, strip_zeros=False))
     return float(x)  # type: ignore[arg-type]
 
 
@@ -154,6 +157,12 @@ class Result:
     """
 
     text_columns: ClassVar[frozenset[str]] = frozenset()
+    #: True for a result whose values are stored rounded to ``dps`` digits in binary (a steady
+    #: motion): its doubles are those of the printed ``dps``-digit decimals, so that the input 1.2
+    #: gives the double 1.2, not the double of its ``dps``-digit binary rounding
+    #: (1.2000000000000455 at 12 digits). A result kept at the working precision (a table, a
+    #: motion) rounds each value once, from that precision, to the nearest double.
+    _decimal_floats: ClassVar[bool] = False
 
     @property
     def column_names(self) -> tuple[str, ...]:
@@ -191,7 +200,8 @@ class Result:
         ----------
         dtype : float or object
             ``float`` (float64): each value rounded once to the nearest double (a boolean 1.0 or
-            0.0, an undefined value nan); ``object``: mpmath.mpf values rounded to the result's
+            0.0, an undefined value nan; a steady motion's values through their printed
+            ``dps``-digit decimals); ``object``: mpmath.mpf values rounded to the result's
             ``dps`` digits, every digit correct (booleans and None kept as they are).
 
         Raises
@@ -212,9 +222,10 @@ class Result:
         names = self.numeric_columns
         n = len(self)
         if as_float:
+            via = self._result_dps() if self._decimal_floats else None
             out = np.empty((n, len(names)), dtype=np.float64)
             for j, name in enumerate(names):
-                out[:, j] = [_as_float(x) for x in self._column(name)]
+                out[:, j] = [_as_float(x, via) for x in self._column(name)]
             return out
         dps = self._result_dps()
         cells = np.empty((n, len(names)), dtype=object)
@@ -260,17 +271,19 @@ class Result:
         import numpy as np
 
         dps = self._result_dps()
+        via = dps if self._decimal_floats else None
         data: dict[str, object] = {}
         for name in self.column_names:
             values = list(self._column(name))
             if name in self.text_columns or (
-                values and all(isinstance(v, bool) or v is None for v in values)
+                any(isinstance(v, bool) for v in values)
+                and all(isinstance(v, bool) or v is None for v in values)
             ):
                 data[name] = values
             elif exact:
                 data[name] = [_as_mpf(v, dps) for v in values]
             else:
-                data[name] = np.array([_as_float(v) for v in values], dtype=np.float64)
+                data[name] = np.array([_as_float(v, via) for v in values], dtype=np.float64)
         df = pd.DataFrame(data, columns=list(self.column_names))
         df.attrs.update(self.provenance())
         return df

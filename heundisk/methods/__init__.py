@@ -22,6 +22,7 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Literal, get_args
 
 from ..errors import MethodContractError, ParameterError
@@ -54,13 +55,21 @@ REGISTRY: dict[MethodName, type[Method]] = {
     "float64": Float64Method,
 }
 
-# one list of names: the Literal and the registry must agree (checked on import, so that a new
-# method cannot be registered without its name reaching the type checker, nor the reverse)
-if get_args(MethodName) != tuple(REGISTRY) or any(c.name != n for n, c in REGISTRY.items()):
-    raise MethodContractError(
-        f"MethodName {get_args(MethodName)} and REGISTRY {tuple(REGISTRY)} (and each class's "
-        "name) must name the same methods in the same order"
-    )
+
+def _check_names(names: tuple[str, ...], registry: Mapping[str, type[Method]]) -> None:
+    """Refuse a :data:`MethodName` that does not list the registry's names, in its order.
+
+    One list of names: checked on import, so that a method cannot be registered without its
+    name reaching the type checker, nor the reverse.
+    """
+    if names != tuple(registry) or any(c.name != n for n, c in registry.items()):
+        raise MethodContractError(
+            f"MethodName {names} and REGISTRY {tuple(registry)} (and each class's name) must "
+            "name the same methods in the same order"
+        )
+
+
+_check_names(get_args(MethodName), REGISTRY)
 
 #: The methods that compute in balls at any ``dps`` (all but the float64 one, ``dps=None``'s).
 BALL_METHODS: tuple[MethodName, ...] = tuple(

@@ -90,16 +90,6 @@ class SteadyMotion(Record):
     ``stable`` as 1.0/0.0 in :meth:`to_numpy`); its repr shows every number at ``dps`` digits,
     the digits it carries.
 
-    Examples
-    --------
-    >>> from heundisk import Disk
-    >>> m = from_b(Disk.euler_toy(), "1.2", "0.8", dps=12)
-    >>> m  # doctest: +NORMALIZE_WHITESPACE
-    SteadyMotion(theta=1.2, b=0.8, v0=-0.334723451773, omega2=0.0021886608723,
-                 contact_radius=0.418404314716, cm_radius=0.2113864079, g_over_r=1.0, dps=12)
-    >>> m.to_numpy().shape, bool(m.to_pandas()["stable"][0])
-    ((1, 7), True)
-
     Attributes
     ----------
     theta, b, v0 : mpmath.mpf
@@ -113,6 +103,16 @@ class SteadyMotion(Record):
         The gravity G = g/r the rates refer to.
     dps : int
         Correct significant digits of every number.
+
+    Examples
+    --------
+    >>> from heundisk import Disk
+    >>> m = from_b(Disk.euler_toy(), "1.2", "0.8", dps=12)
+    >>> m  # doctest: +NORMALIZE_WHITESPACE
+    SteadyMotion(theta=1.2, b=0.8, v0=-0.334723451773, omega2=0.0021886608723,
+                 contact_radius=0.418404314716, cm_radius=0.2113864079, g_over_r=1.0, dps=12)
+    >>> m.to_numpy().shape, bool(m.to_pandas()["stable"][0]), m.to_numpy()[0, 0]
+    ((1, 7), True, np.float64(1.2))
     """
 
     theta: mpmath.mpf
@@ -140,6 +140,8 @@ class SteadyMotion(Record):
         """Time of one revolution, 2π/|b| (``inf`` for straight rolling)."""
         with mpmath.workdps(self.dps):
             return mpmath.inf if self.b == 0 else 2 * mpmath.pi / abs(self.b)
+
+    _decimal_floats = True  # stored rounded to dps in binary (heundisk.results)
 
     @property
     def column_names(self) -> tuple[str, ...]:
@@ -350,6 +352,8 @@ class SteadyMotions(Rows, Sequence[SteadyMotion]):
     >>> ms.to_numpy().shape, list(ms.to_pandas()["stable"])
     ((2, 7), [True, True])
     """
+
+    _decimal_floats = True  # as SteadyMotion
 
     def __init__(self, motions: Iterable[SteadyMotion], disk: Disk | None = None) -> None:
         self._motions = tuple(motions)
