@@ -31,9 +31,14 @@ STATE = InitialState(theta0="1.0", b0="1", v0="-2", theta_dot0=0)
 
 
 @pytest.fixture(scope="module")
-def results():
+def motion():
+    return Motion(TOY, STATE, dps=10)
+
+
+@pytest.fixture(scope="module")
+def results(motion):
     """One of every result type, at few digits (fast)."""
-    mo = Motion(TOY, STATE, dps=10)
+    mo = motion
     return {
         "table": solve(TOY, ["pi/6", "1.2", "pi/2"], solution=STATE, dps=20),
         "float64": solve(TOY, np.linspace(0.2, 1.5, 4), dps=None),
@@ -176,17 +181,40 @@ def test_time_series_named_columns_and_rows(results):
 
 
 @pytest.mark.parametrize("t", [1.5, "1.5", np.float64(1.5), np.array(1.5), mpmath.mpf("1.5")])
-def test_a_scalar_time_gives_one_row(t):
-    mo = Motion(TOY, STATE, dps=10)
+def test_a_scalar_time_gives_one_row(motion, t):
+    mo = motion
     one = mo.at(t)
     ref = mo.at(["0", "1.5"])
     assert len(one) == 1
     assert [c[0] for c in one.columns.values()] == [c[1] for c in ref.columns.values()]
 
 
-def test_a_negative_scalar_time_is_refused():
+def test_a_negative_scalar_time_is_refused(motion):
     with pytest.raises(ParameterError, match="t must satisfy t >= 0"):
-        Motion(TOY, STATE, dps=10).at(-1)
+        motion.at(-1)
+
+
+def test_the_issue_script_calls_len_numpy_pandas_on_every_result(motion):
+    # issue 19, "Done when" (its dimensionless half, without units=): one state by keyword,
+    # solved at 20 digits and in float64, followed in time (the fixture's Motion of STATE), and
+    # the steady motions of its rolling rate at its tilt
+    pytest.importorskip("pandas")
+    state = InitialState(theta0="1.0", b0="1", v0="-2", theta_dot0=0)
+    assert state == STATE and motion.state == state
+    got = [
+        solve(TOY, ["1.0", "1.2", "1.4"], solution=state, dps=20),
+        solve(TOY, np.array([1.0, 1.2, 1.4]), solution=state, dps=None),
+        motion.summary(),
+        motion.at([0, 1]),
+        steady.from_v0(TOY, state.theta0, state.v0, dps=12),
+    ]
+    for r in got:
+        n = len(r)
+        assert n >= 1
+        assert r.to_numpy().shape[0] == n and r.to_numpy(dtype=object).shape[0] == n
+        assert len(r.to_pandas()) == n and len(r.to_pandas(exact=True)) == n
+    # the same tilts in both tables (the float64 one has the exact doubles)
+    assert np.array_equal(got[0].to_numpy()[:, 0], got[1].to_numpy()[:, 0])
 
 
 def test_summary_is_one_row_of_the_cli_columns(results):
