@@ -99,9 +99,18 @@ def units_description(units: object = None, g_over_r: object = 1) -> str:
     --------
     >>> units_description(), units_description(g_over_r=9)
     ('dimensionless (r = g = M = 1)', 'rates in the units in which g/r = 9, lengths in r')
+    >>> from heundisk import Units
+    >>> units_description(Units.si(radius="0.0381", g="9.81"))
+    'SI: r = 0.0381 m, g = 9.81 m/s^2'
+    >>> units_description(Units())
+    'dimensionless (r = g = M = 1)'
     """
     if units is not None and hasattr(units, "describe"):
-        return str(units.describe().get("system", units))
+        d = units.describe()
+        if "radius_m" not in d:
+            return str(d.get("system", _DIMENSIONLESS))
+        text = f"SI: r = {d['radius_m']} m, g = {d['g_m_per_s2']} m/s^2"
+        return text + (f", M = {d['mass_kg']} kg" if "mass_kg" in d else "")
     if units is not None:
         return str(units)
     if g_over_r is None or g_over_r == 1:
