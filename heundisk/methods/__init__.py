@@ -56,7 +56,7 @@ REGISTRY: dict[MethodName, type[Method]] = {
 }
 
 
-def _check_names(names: tuple[str, ...], registry: Mapping[str, type[Method]]) -> None:
+def _check_names(names: tuple[str, ...], registry: Mapping[MethodName, type[Method]]) -> None:
     """Refuse a :data:`MethodName` that does not list the registry's names, in its order.
 
     One list of names: checked on import, so that a method cannot be registered without its
