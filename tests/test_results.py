@@ -51,7 +51,7 @@ def results(motion):
 
 KINDS = ["table", "float64", "series", "summary", "steady", "motion"]
 ROWS = {"table": 3, "float64": 4, "series": 3, "summary": 1, "steady": 2, "motion": 1}
-NCOLS = {"table": 4, "float64": 4, "series": 10, "summary": 15, "steady": 7, "motion": 7}
+NCOLS = {"table": 4, "float64": 4, "series": 10, "summary": 24, "steady": 7, "motion": 7}
 
 
 @pytest.mark.parametrize("kind", KINDS)
@@ -125,12 +125,12 @@ def test_to_pandas_on_every_result_with_provenance(results, kind):
         col = df[name]
         if name in r.text_columns:
             assert all(isinstance(x, str) for x in col)  # object, or pandas 3's str dtype
-        elif name in ("stable", "lifts_off"):
+        elif any(isinstance(v, bool) for v in r.column(name)):  # stable, lifts_off, resonant
             assert all(isinstance(x, bool | np.bool_) or x is None for x in col)
         else:
             assert col.dtype == np.float64, name
     exact = r.to_pandas(exact=True)
-    num = [c for c in r.numeric_columns if c not in ("stable", "lifts_off")]
+    num = [c for c in r.numeric_columns if not any(isinstance(v, bool) for v in r.column(c))]
     assert all(isinstance(x, mpmath.mpf) for c in num for x in exact[c] if x is not None)
 
 
@@ -223,12 +223,19 @@ def test_summary_is_one_row_of_the_cli_columns(results):
     s = results["summary"]
     assert isinstance(s, Record) and len(s) == 1
     assert s.column_names == SUMMARY_COLUMNS == SUMMARY_KEYS
-    assert "kind" not in s.numeric_columns and len(s.numeric_columns) == 15
+    assert "kind" not in s.numeric_columns and len(s.numeric_columns) == 24
     a = s.to_numpy()[0]
     cols = s.numeric_columns
     D = s.contact_displacement
     assert a[cols.index("contact_displacement_x1")] == float(D.real)
     assert a[cols.index("contact_displacement_x2")] == float(D.imag)
+    for field in ("rosette_centre", "drift_velocity"):  # the other complex fields, split alike
+        z = getattr(s, field)
+        x1, x2 = a[cols.index(f"{field}_x1")], a[cols.index(f"{field}_x2")]
+        if z is None:
+            assert np.isnan(x1) and np.isnan(x2)
+        else:
+            assert (x1, x2) == (float(z.real), float(z.imag))
     assert a[cols.index("lifts_off")] == 0.0 and s.lifts_off is False
     assert np.isnan(a[cols.index("time_to_end")]) and s.time_to_end is None
     df = s.to_pandas()

@@ -176,12 +176,12 @@ class MotionSummary(Record):
         return {**out, **self.meta}
 
     def _repr_fields(self) -> dict[str, object]:
-        # the kind first; undefined values and the provenance left out (short)
+        # the kind first; undefined values and meta left out (short)
         fields: dict[str, object] = {"kind": self.kind}
         for name, value in super()._repr_fields().items():
-            if value is not None and name not in ("kind", "meta"):
+            if value is not None and name not in ("kind", "meta", "dps", "errors"):
                 fields[name] = value
-        return fields
+        return {**fields, "dps": self.dps, "errors": self.errors}  # the provenance last
 
 
 @dataclass(repr=False)
