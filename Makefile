@@ -29,8 +29,12 @@ define run_pytest
 	if [ $$rc -eq 5 ]; then echo "pytest collected no tests: failing" >&2; exit 1; fi; exit $$rc
 endef
 
+# -n auto: one pytest-xdist worker per CPU (worksteal keeps both busy to the end); plain
+# `python -m pytest` runs the same tests in one process.
+XDIST := -n auto --dist worksteal
+
 test: $(STAMP)
-	$(call run_pytest,-q)
+	$(call run_pytest,-q $(XDIST))
 
 # The float-sensitive tests (marker float_sensitive) again under another CPU dispatch: numpy
 # without its AVX2 and AVX-512 kernels (the X86_V3 and X86_V4 groups of numpy 2.4: baseline
@@ -40,14 +44,14 @@ PORTABLE_ENV := NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4" OPENBLAS_CORETYPE=Presc
 
 test-portable: $(STAMP)
 	@env $(PORTABLE_ENV) $(BIN)/python scripts/cpu_dispatch.py
-	@env $(PORTABLE_ENV) $(BIN)/python -m pytest -q -m "float_sensitive and not slow"; rc=$$?; \
+	@env $(PORTABLE_ENV) $(BIN)/python -m pytest -q $(XDIST) -m "float_sensitive and not slow"; rc=$$?; \
 	if [ $$rc -eq 5 ]; then echo "pytest collected no tests: failing" >&2; exit 1; fi; exit $$rc
 
 test-slow: $(STAMP)
-	$(call run_pytest,-q -m slow)
+	$(call run_pytest,-q $(XDIST) -m slow)
 
 test-all: $(STAMP)
-	$(call run_pytest,-q -m "")
+	$(call run_pytest,-q $(XDIST) -m "")
 
 lint: $(STAMP)  # ruff, mypy and import-linter (the layers of docs/developing.md)
 	$(BIN)/ruff check .

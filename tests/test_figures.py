@@ -39,31 +39,24 @@ def test_pdf_fonts_are_truetype_not_type3(tmp_path, two_builds):
     assert b"/TrueType" in pdf or b"/CIDFontType2" in pdf
 
 
-def test_a_plot_leaves_the_backend_and_pyplot_alone(tmp_path):
-    # in a fresh process: the user chose a backend (here "pdf"); plotting must keep it
+def test_a_plot_imports_no_pyplot_and_leaves_the_backend_alone(tmp_path):
+    # one fresh process (each costs an import of everything and a planar figure): the library
+    # figures do not import pyplot, and the backend the user chose (here "pdf") survives them
     code = f"""
 import sys, matplotlib
 matplotlib.use("pdf")
 from heundisk.plots import planar_figure, save_figure, table_figure
 from heundisk import Disk, solve
-save_figure(planar_figure(points=30, digits_dps=10, digits_points=3), {str(tmp_path / "p.png")!r})
+fig = planar_figure(points=20, digits_dps=8, digits_points=2)
+print('matplotlib.pyplot' in sys.modules)
+save_figure(fig, {str(tmp_path / "p.png")!r})
 save_figure(table_figure([("thin", solve(Disk.thin(), ["0.5", "1"]))]), {str(tmp_path / "t.svg")!r})
 import matplotlib.pyplot as plt
 print(matplotlib.get_backend(), plt.get_backend())
 """
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    assert proc.stdout.split() == ["pdf", "pdf"]
-
-
-def test_library_figures_do_not_import_pyplot():
-    code = (
-        "import sys; from heundisk.plots import planar_figure; "
-        "planar_figure(points=20, digits_dps=8, digits_points=2); "
-        "print('matplotlib.pyplot' in sys.modules)"
-    )
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert proc.stdout.strip() == "False", proc.stderr
+    assert proc.stdout.split() == ["False", "pdf", "pdf"], proc.stdout + proc.stderr
 
 
 def test_planar_panels_have_letters_units_and_the_tolerance_line(two_builds):

@@ -18,7 +18,8 @@ from heundisk.hypergeometric import (
 )
 from heundisk.hypergeometric.closed import ClosedForms
 
-FAST_THETAS = ["1e-6", "0.01", "0.3", "pi/6", "0.9", "1.3", "pi/2"]
+# four tilts: next to 0, inside, next to and at π/2 (the slow test below takes 50)
+FAST_THETAS = ["1e-6", "0.3", "1.3", "pi/2"]
 
 
 def _mp(theta, dps):

@@ -22,6 +22,7 @@ def test_importing_numeric_module_does_not_import_sympy():
     assert out.stdout.strip() == "False"
 
 
+@pytest.mark.slow  # re-derives every equation with sympy (about 20 s); the fast sibling is below
 def test_numeric_module_is_current():
     from heundisk.equations.codegen import NUMERIC_PATH, generate_source
 

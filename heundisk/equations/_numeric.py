@@ -653,3 +653,6 @@ def theta_coefficients_q(alpha, beta, e):
         "ddb_b": (0, _c8*(_c0 + _c3), _c6, 0, 0),
         "ddb_db": (0, 0, -3, 0, 0),
     }
+
+
+# derivation sources sha256: d29110ec8df881f7bc18d7903a2fe46a5f8dcd7c7ada8e6807c3fd435cb2d69c

@@ -34,6 +34,7 @@ from . import reduction as R
 from ._trig import from_sc, normal
 from .lagrangian import centre_of_mass, constraint_velocities, contact_velocity, energy
 from .motion import accelerations, contact_accelerations
+from .stamp import digest_line
 
 __all__ = [
     "NUMERIC_PATH",
@@ -380,6 +381,7 @@ def generate_source() -> str:
             if _wanted(name, kind):
                 parts.append("\n\n" + _function(name, args, unpack, outs, doc, kind))
     parts.append("\n\n" + _coefficient_function())
+    parts.append("\n\n" + digest_line())
     return "".join(parts)
 
 

@@ -40,6 +40,7 @@ from . import kinematics as k
 from ._trig import canonical
 from .lagrangian import centre_of_mass
 from .motion import accelerations, contact_force
+from .stamp import digest_line
 
 __all__ = [
     "NUMERIC_PATH",
@@ -166,6 +167,7 @@ def generate_source() -> str:
     for name, outs, doc in specs:
         for kind in ("np", "mp"):
             parts.append("\n\n" + _function(name, args, [], outs, doc, kind))
+    parts.append("\n\n" + digest_line())
     return "".join(parts)
 
 

@@ -56,6 +56,7 @@ from . import reduction as R
 from ._trig import canonical
 from .lagrangian import centre_of_mass, constraint_velocities
 from .motion import accelerations
+from .stamp import digest_line
 
 __all__ = [
     "CLOSED_FORMS_PATH",
@@ -475,6 +476,7 @@ def generate_source() -> str:
     for name, args, outs, doc in specs:
         for kind in kinds:
             parts.append("\n\n" + _function(name, args, [], outs, doc, kind))
+    parts.append("\n\n" + digest_line())
     return "".join(parts)
 
 

@@ -456,3 +456,6 @@ def critical_spin_squared_at_tilt_arb(theta, G, alpha, beta, e):
     _c1 = _c0 + ct*e
     _c2 = 4*alpha
     return ((flint.arb(1)/4))*G*_c1*st*(_c2*beta + _c2 + beta*e**2)/(beta*(beta + 1)*(_c0*beta + _c1))
+
+
+# derivation sources sha256: d29110ec8df881f7bc18d7903a2fe46a5f8dcd7c7ada8e6807c3fd435cb2d69c
