@@ -3,6 +3,7 @@ against the recurrence, and by substituting the truncated series into (24) with 
 
 from fractions import Fraction
 
+import pytest
 import sympy as sp
 
 from heundisk import Disk
@@ -66,8 +67,9 @@ def test_printed_c2_is_the_free_multiple_of_b1():
     assert all(sp.simplify(x - c2 * y) == 0 for x, y in zip(diff[2:], PRINTED_B1, strict=False))
 
 
-def test_truncated_series_satisfy_24_symbolically():
-    n = 7
+# n = 5 cancels four powers identically in γ, δ; n = 7 (six powers) costs about 10 s of sympy
+@pytest.mark.parametrize("n", [5, pytest.param(7, marks=pytest.mark.slow)])
+def test_truncated_series_satisfy_24_symbolically(n):
     c = regular_series(g, d, n, sp.Integer(1))
     b1 = sum(ck * u**k for k, ck in enumerate(c))
     r1 = heun24(b1)

@@ -655,4 +655,4 @@ def theta_coefficients_q(alpha, beta, e):
     }
 
 
-# derivation sources sha256: d29110ec8df881f7bc18d7903a2fe46a5f8dcd7c7ada8e6807c3fd435cb2d69c
+# derivation sources sha256: bf66f9f837ec8e4b5f8945cdd567605fdb8aca474e2d90ff5874ccd8f30d8753

@@ -4,14 +4,17 @@ r"""Code generation: numpy and mpmath right-hand sides from the one symbolic der
 :mod:`.lagrangian` (dimensionless: lengths in r, time in :math:`\sqrt{r/g}`, M = 1) as plain
 Python functions, after common-subexpression elimination. ``scripts/generate_numeric.py`` writes
 them to ``heundisk/equations/_numeric.py``, which imports only numpy, mpmath, flint and
-fractions; a test checks that the written file is current.
+fractions, and ends with the digest of the derivation's sources (:mod:`.stamp`): a fast test
+checks the digest, a slow one regenerates the file and compares it byte for byte.
 
 The mpmath functions call ``mpmath.sin`` etc., so they run at the precision of the caller's
 context (``with mpmath.workdps(n): ...``); rational constants are built at call time.
 
 Examples
 --------
->>> src = generate_source()
+Generating takes about 20 s (the whole derivation), so the example reads the committed output:
+
+>>> src = NUMERIC_PATH.read_text()
 >>> "def theta_rhs_np(theta, b, v0, alpha, beta, e):" in src
 True
 >>> "import sympy" in src

@@ -458,4 +458,4 @@ def critical_spin_squared_at_tilt_arb(theta, G, alpha, beta, e):
     return ((flint.arb(1)/4))*G*_c1*st*(_c2*beta + _c2 + beta*e**2)/(beta*(beta + 1)*(_c0*beta + _c1))
 
 
-# derivation sources sha256: d29110ec8df881f7bc18d7903a2fe46a5f8dcd7c7ada8e6807c3fd435cb2d69c
+# derivation sources sha256: bf66f9f837ec8e4b5f8945cdd567605fdb8aca474e2d90ff5874ccd8f30d8753
