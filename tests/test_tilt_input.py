@@ -73,7 +73,12 @@ def test_numpy_integer_dps():
     assert solve(THIN, "pi/4", dps=np.int64(20)).rows() == solve(THIN, "pi/4", dps=20).rows()
 
 
-@pytest.mark.parametrize("bad", [True, None, object(), b"0.3", [None], ["0.3", [0.1]]], ids=repr)
+# ids by position where repr would hold a memory address (xdist needs the same ids in each worker)
+@pytest.mark.parametrize(
+    "bad",
+    [True, None, object(), b"0.3", [None], ["0.3", [0.1]]],
+    ids=["True", "None", "object", "bytes", "[None]", "nested"],
+)
 def test_what_is_not_a_tilt_is_one_clear_error(bad):
     with pytest.raises(ParameterError) as info:
         solve(THIN, bad)
