@@ -14,11 +14,13 @@ from heundisk.equations import stamp
 from heundisk.equations.codegen import NUMERIC_PATH
 from heundisk.equations.forces import NUMERIC_PATH as FORCES_PATH
 from heundisk.equations.steady import CLOSED_FORMS_PATH
+from heundisk.equations.transforms import RIEMANN_PATH
 
 GENERATED = {
     "scripts/generate_numeric.py": NUMERIC_PATH,
     "scripts/generate_numeric_forces.py": FORCES_PATH,
     "heundisk.equations.steady.write_closed_forms()": CLOSED_FORMS_PATH,
+    "scripts/generate_riemann.py": RIEMANN_PATH,
 }
 
 
@@ -32,7 +34,7 @@ def test_generated_module_records_the_current_derivation(how):
 def test_the_generated_modules_are_not_sources_of_the_derivation():
     names = {p.name for p in stamp.derivation_sources()}
     assert "codegen.py" in names and "stamp.py" in names and "motion.py" in names
-    assert not names & {"_numeric.py", "_numeric_forces.py"}
+    assert not names & {"_numeric.py", "_numeric_forces.py", "_riemann.py"}
 
 
 def test_an_edit_of_the_derivation_changes_the_digest(tmp_path, monkeypatch):

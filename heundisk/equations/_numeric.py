@@ -655,4 +655,4 @@ def theta_coefficients_q(alpha, beta, e):
     }
 
 
-# derivation sources sha256: bf66f9f837ec8e4b5f8945cdd567605fdb8aca474e2d90ff5874ccd8f30d8753
+# derivation sources sha256: 38ab56cdaff1094e7522387e4a7051dc4a84a9c18408c0604275598260a5f7b3

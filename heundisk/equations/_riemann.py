@@ -5,7 +5,8 @@ Written by ``scripts/generate_riemann.py`` from the sympy derivation
 the change of variable z = (1 + i cot theta)/2 and the indicial equations), which takes tens of
 seconds; :func:`heundisk.equations.transforms.stored_riemann_exponents` reads this file back.
 Each exponent is stored as the ``sympy.srepr`` of the exact expression in the symbols ``gamma``
-and ``delta`` (its ``str`` in the comment above it). A slow test checks that the file is current.
+and ``delta`` (its ``str`` in the comment above it). A slow test checks that the file is current;
+its last line, the digest of the derivation (:mod:`heundisk.equations.stamp`), a fast one.
 """
 
 __all__ = ["EXPONENTS"]
@@ -30,3 +31,6 @@ EXPONENTS = {
         'Integer(0)',
     ),
 }
+
+
+# derivation sources sha256: 38ab56cdaff1094e7522387e4a7051dc4a84a9c18408c0604275598260a5f7b3

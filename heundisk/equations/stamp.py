@@ -1,7 +1,8 @@
 """The derivation's fingerprint, written into every generated module.
 
-Regenerating ``_numeric.py``, ``_numeric_forces.py`` and ``heundisk/steady/_closed_forms.py``
-means re-deriving the equations with sympy (about a minute in all), so the default test suite
+Regenerating ``_numeric.py``, ``_numeric_forces.py``, ``_riemann.py`` and
+``heundisk/steady/_closed_forms.py`` means re-deriving the equations with sympy (minutes in
+all), so the default test suite
 cannot afford to compare each generated file with a fresh derivation (those comparisons are
 ``slow`` tests). What it can afford is this: every generated file ends with the SHA-256 of the
 derivation's source files (the modules of :mod:`heundisk.equations` that are not generated) as

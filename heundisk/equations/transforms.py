@@ -29,6 +29,7 @@ from ..errors import DerivationError
 from . import kinematics as k
 from ._trig import _angle_symbols, normal
 from .reduction import second_order_coefficients
+from .stamp import digest_line
 
 __all__ = [
     "RIEMANN_PATH",
@@ -191,7 +192,8 @@ Written by ``scripts/generate_riemann.py`` from the sympy derivation
 the change of variable z = (1 + i cot theta)/2 and the indicial equations), which takes tens of
 seconds; :func:`heundisk.equations.transforms.stored_riemann_exponents` reads this file back.
 Each exponent is stored as the ``sympy.srepr`` of the exact expression in the symbols ``gamma``
-and ``delta`` (its ``str`` in the comment above it). A slow test checks that the file is current.
+and ``delta`` (its ``str`` in the comment above it). A slow test checks that the file is current;
+its last line, the digest of the derivation (:mod:`heundisk.equations.stamp`), a fast one.
 """
 
 __all__ = ["EXPONENTS"]
@@ -214,7 +216,7 @@ def generate_riemann_source() -> str:
             lines.append(f"        {sp.srepr(r)!r},")
         lines.append("    ),")
     lines.append("}")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines) + "\n\n\n" + digest_line()
 
 
 def write_riemann(path: Path | None = None) -> Path:
