@@ -653,3 +653,6 @@ def theta_coefficients_q(alpha, beta, e):
         "ddb_b": (0, _c8*(_c0 + _c3), _c6, 0, 0),
         "ddb_db": (0, 0, -3, 0, 0),
     }
+
+
+# derivation sources sha256: 38ab56cdaff1094e7522387e4a7051dc4a84a9c18408c0604275598260a5f7b3
