@@ -2,8 +2,9 @@
 
 Reference: the reflection symmetry of a real Heun equation, Hℓ(z̄) = conj Hℓ(z) (its Maclaurin
 coefficients are real), not the figure's code: the two edges of a cut are conjugates, and on
-(−2, 1), off the cuts, they agree and are real. Values carry 10 proven digits, so agreement is
-asked to 10^-9 relative.
+(−2, 1), off the cuts, they agree and are real. Values carry 10 proven digits (relative error
+≤ 10^(1−10) each, the error model of tests/test_heun_logarithmic.py), so two of them differ by
+≤ 2·10^-9 of their size (the 1e-30 between the edges is far below); asked to 8·10^-9, a margin of 4.
 """
 
 from __future__ import annotations
@@ -24,11 +25,15 @@ _spec.loader.exec_module(heun_figure)
 def test_edges_agree_off_the_cuts_and_are_conjugate_on_them():
     x, up, down = heun_figure.edges(12)
     scale = np.abs(up)
-    assert np.all(np.abs(up - np.conj(down)) <= 1e-9 * scale)
+    tol = 4 * 2 * 10.0**-9
+    conj = np.max(np.abs(up - np.conj(down)) / scale)
+    assert conj <= tol, f"edges not conjugate: {conj:.3e} relative"
     inside = (x > -2) & (x < 1)
-    assert np.all(np.abs(up[inside] - down[inside]) <= 1e-9 * scale[inside])
+    off = np.max(np.abs(up[inside] - down[inside]) / scale[inside])
+    assert off <= tol, f"edges differ off the cuts: {off:.3e} relative"
     # on the cuts the edges differ: the figure shows something (the check can fail)
-    assert np.all(np.abs(up[~inside].imag) > 1e-3)
+    jump = np.min(np.abs(up[~inside].imag))
+    assert jump > 1e-3, f"no jump on the cuts: min |Im| {jump:.3e}"
 
 
 @pytest.mark.slow  # matplotlib's layout: seconds; the data are checked by the test above
