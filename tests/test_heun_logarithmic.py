@@ -14,9 +14,12 @@ integral of the Wronskian over Hℓ², as power series in balls):
 * **the Wronskian in closed form**, W(Hℓ, y2) = λ z^(−γ) (1 − z)^(−δ) (1 − z/a)^(−ε) with
   λ = 1 − γ (λ = 1 for γ = 1), beyond the disc (after continuation).
 
-Tolerances: each returned value has relative error ≤ 10^(1−dps) (proven digits, rounded once);
-a product or difference of two of them ≤ 4·10^(1−dps) relative absent cancellation; 10^(2−dps)
-allowed (a margin ≥ 2.5).
+Tolerances: each returned value has relative error ≤ 10^(1−dps) (proven digits, rounded once),
+so a comparison of one value with a reference is allowed 10^(2−dps) (a margin of 10;
+test_closed_form holds the proven bound 10^(1−dps) itself, with no margin). The
+Wronskian y1 y2' − y1' y2 has relative error ≤ 2·10^(1−dps)·c, where
+c = (|y1 y2'| + |y1' y2|)/|W| ≥ 1 measures the cancellation (up to 4 at the points below); it is
+allowed 4 times that.
 """
 
 from __future__ import annotations
@@ -145,7 +148,11 @@ def _wronskian_error(pars, z, dps):
         x = _mp(z)
         lam = 1 - ga if ga != 1 else 1
         ref = lam * x ** (-ga) * (1 - x) ** (-de) * (1 - x / a) ** (-ep)
-        return abs((y1 * y2p - y1p * y2) / ref - 1)
+        w = y1 * y2p - y1p * y2
+        cancel = (abs(y1 * y2p) + abs(y1p * y2)) / abs(w)
+        # the error model of the module docstring, with a margin of 4
+        tol = 4 * 2 * mpmath.mpf(10) ** (1 - dps) * cancel
+        return abs(w / ref - 1), tol
 
 
 @pytest.mark.parametrize("gamma", [1, 2, 4])
@@ -154,8 +161,8 @@ def _wronskian_error(pars, z, dps):
 )
 def test_wronskian_beyond_the_disc(gamma, z):
     dps = 25
-    err = _wronskian_error(_with_gamma(COMPLEX, gamma), z, dps)
-    assert err < mpmath.mpf(10) ** (2 - dps), f"relative Wronskian error {mpmath.nstr(err, 3)}"
+    err, tol = _wronskian_error(_with_gamma(COMPLEX, gamma), z, dps)
+    assert err <= tol, f"relative Wronskian error {mpmath.nstr(err, 3)} > {mpmath.nstr(tol, 3)}"
 
 
 def test_real_parameters_real_value():
@@ -213,8 +220,8 @@ def test_a_wrong_phi_is_caught(monkeypatch):
         return good(flipped, p, N)
 
     monkeypatch.setattr(local, "_phi", broken)
-    err = _wronskian_error(_with_gamma(COMPLEX, 2), "0.9+0.2j", 20)
-    assert err > 1e-6, f"the broken phi went unnoticed: {err}"
+    err, tol = _wronskian_error(_with_gamma(COMPLEX, 2), "0.9+0.2j", 20)
+    assert err > 1e-6 > tol, f"the broken phi went unnoticed: {err} (allowed {tol})"
 
 
 def test_a_broken_tail_bound_is_caught(monkeypatch):
