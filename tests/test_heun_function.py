@@ -340,6 +340,7 @@ def test_real_in_real_out_and_precision_is_restored():
         ({"z": "1.5"}, "z"),
         ({"z": "1"}, "z"),
         ({"z": 2}, "z"),
+        ({"z": "1e400"}, "z"),  # on the cut beyond the float range (was an OverflowError)
         ({"a": "1+1j", "z": "2+2j"}, "z"),
         ({"dps": 0}, "dps"),
         ({"dps": 10001}, "dps"),

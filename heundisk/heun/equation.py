@@ -234,12 +234,15 @@ class HeunEquation:
 
     def on_cut(self, z: Exact) -> bool:
         """Whether z lies on a cut: z = t·1 or z = t·a with real t >= 1 (decided exactly)."""
-        zf = complex(z)
         for p in (Exact(Fraction(1)), self.a):
-            pf = complex(p)
-            wf = zf * pf.conjugate()
-            # floats decide when z is clearly off the line through p (relative error ~1e-16)
-            if abs(wf.imag) > 1e-9 * abs(zf) * abs(pf):
+            # floats decide when z is clearly off the line through p (relative error ~1e-16);
+            # beyond the float range (|z| > 1.8e308) the exact test alone decides
+            try:
+                zf, pf = complex(z), complex(p)
+                clearly_off = abs((zf * pf.conjugate()).imag) > 1e-9 * abs(zf) * abs(pf)
+            except OverflowError:
+                clearly_off = False
+            if clearly_off:
                 continue
             w = z * p.conj()  # z / p times |p|^2
             if w.im == 0 and w.re >= p.abs2():
