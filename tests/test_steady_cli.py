@@ -8,7 +8,7 @@ import pytest
 
 from heundisk.cli import main
 
-COLUMNS = "theta,b,v0,omega2,stable,contact_radius,cm_radius"
+COLUMNS = "theta,b,v0,omega2,stable,contact_radius,cm_radius,spin"
 
 
 def run(capsys, *argv):

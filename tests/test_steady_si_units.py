@@ -42,6 +42,7 @@ def _compare(si_rows, dim_rows, rel=1e-14):
             assert s["theta"] == d["theta"] and s["stable"] == d["stable"]
             assert _close(s["b"], mpmath.mpf(d["b"]) * w, rel)
             assert _close(s["v0"], mpmath.mpf(d["v0"]) * w, rel)
+            assert _close(s["spin"], mpmath.mpf(d["spin"]) * w, rel)
             assert _close(s["omega2"], mpmath.mpf(d["omega2"]) * w**2, rel)
             assert _close(s["contact_radius"], mpmath.mpf(d["contact_radius"]) * r, rel)
             assert _close(s["cm_radius"], mpmath.mpf(d["cm_radius"]) * r, rel)

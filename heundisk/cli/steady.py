@@ -37,10 +37,13 @@ def add(sub: argparse._SubParsersAction) -> None:
         "steady",
         help="steady motions (circles, straight rolling): rates, stability, nutation, radii",
         description="Steady motions (constant tilt) of the disk at tilt --theta, given the "
-        "precession rate --b, the spin --v0 or the contact-circle radius --circle-radius; or "
-        "the critical spin of straight rolling (--critical). One row per steady motion: "
-        "theta,b,v0,omega2,stable,contact_radius,cm_radius (rates in sqrt(g/r), lengths in r; "
-        "omega2 > 0 is a stable nutation of angular frequency sqrt(omega2)). Every digit is "
+        "precession rate --b, the rolling rate --v0 = dpsi/dt (the contact point moves at "
+        "r|dpsi/dt|) or the contact-circle radius --circle-radius; or the critical rolling rate "
+        "of straight rolling (--critical). One row per steady motion: "
+        "theta,b,v0,omega2,stable,contact_radius,cm_radius,spin (rates in sqrt(g/r), lengths "
+        "in r; omega2 > 0 is a stable nutation of angular frequency sqrt(omega2); spin is the "
+        "spin about the axis Omega3 = dpsi/dt + dphi/dt cos(theta), whose sign can differ from "
+        "v0's). The units are in the JSON meta and under the Markdown table. Every digit is "
         "proven by ball arithmetic on the derived closed forms. With --bifurcation instead: the "
         "energy-momentum table, the steady motions of the disk as points (p, q, E) of the first "
         "integrals (b = p b1 + q b2, E the energy), one row per motion: "
@@ -56,7 +59,7 @@ def add(sub: argparse._SubParsersAction) -> None:
     )
     what = p.add_mutually_exclusive_group(required=True)
     what.add_argument("--b", default=None, help="precession rate dphi/dt (v0 follows, unique)")
-    what.add_argument("--v0", default=None, help="spin dpsi/dt (every b: zero, one or two)")
+    what.add_argument("--v0", default=None, help="rolling rate dpsi/dt (every b: zero, one or two)")
     what.add_argument(
         "--circle-radius",
         dest="circle_radius",
@@ -66,7 +69,7 @@ def add(sub: argparse._SubParsersAction) -> None:
     what.add_argument(
         "--critical",
         action="store_true",
-        help="the spin above which straight rolling is stable (--theta not needed)",
+        help="the rolling rate dpsi/dt above which straight rolling is stable (--theta not needed)",
     )
     what.add_argument(
         "--bifurcation",
@@ -90,6 +93,7 @@ def add(sub: argparse._SubParsersAction) -> None:
 def _si_units_meta(units) -> dict[str, object]:
     d = units.describe()
     d.update({"b": "rad/s", "v0": "rad/s", "v0_critical": "rad/s", "omega2": "1/s^2"})
+    d["spin"] = "rad/s"
     d.update({"contact_radius": "m", "cm_radius": "m", "circle_radius": "m"})
     return d
 
@@ -114,7 +118,7 @@ def _si_radii(motions_hi, units, dps: int) -> list[tuple[str, str]]:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Print the steady motions of `args` (or the critical spin of straight rolling)."""
+    """Print the steady motions of `args` (or the critical rolling rate of straight rolling)."""
     import flint
     import mpmath
 
@@ -149,7 +153,8 @@ def run(args: argparse.Namespace) -> int:
         theta = steady.straight_rolling_tilt(disk, dps=dps)
         vc = steady.critical_spin(disk, g_over_r=G, dps=dps)
         cells = [format_tilt(theta, dps, disk.e == 0), mpmath.nstr(vc, dps)]
-        sys.stdout.write(render(["theta", "v0_critical"], [cells], args.format, meta))
+        text = render(["theta", "v0_critical"], [cells], args.format, meta)
+        sys.stdout.write(text + _units_line(args.format, units, G, critical=True))
         return 0
     if args.theta is None:
         raise ParameterError("--theta", "nothing", "given (a tilt in (0, pi/2]) unless --critical")
@@ -172,7 +177,7 @@ def run(args: argparse.Namespace) -> int:
         row[0] = format_tilt(m.theta, dps, disk.e == 0)  # reads back as a valid tilt
     if units.is_si:
         radii = _si_radii(find(dps + 5), units, dps)
-        rows = [row[:5] + list(rc) for row, rc in zip(rows, radii, strict=True)]
+        rows = [row[:5] + list(rc) + row[7:] for row, rc in zip(rows, radii, strict=True)]
     meta["null"] = "contact_radius, cm_radius: infinite (straight rolling, b = 0)"
     if disk.e != 0 and read(args.theta, "--theta", planar=False) == HALF_PI:
         # a thick disk upright stands on both rims: the closed forms are the one-rim model's
@@ -183,8 +188,24 @@ def run(args: argparse.Namespace) -> int:
         )
         meta["notes"] = [note]
         print(f"heundisk: note: {note}", file=sys.stderr)
-    sys.stdout.write(render(steady.COLUMNS, rows, args.format, meta, payload_key="motions"))
+    text = render(steady.COLUMNS, rows, args.format, meta, payload_key="motions")
+    sys.stdout.write(text + _units_line(args.format, units, G))
     return 0
+
+
+def _units_line(fmt: str, units, G, critical: bool = False) -> str:
+    """The units under a Markdown table (CSV keeps its header alone; JSON has ``meta.units``)."""
+    if fmt != "markdown":
+        return ""
+    rate = "rad/s" if units.is_si else "sqrt(g/r)" if G == 1 else f"sqrt(g/r) with g/r = {G}"
+    if critical:
+        text = f"v0_critical in {rate}"
+    elif units.is_si:
+        text = "b, v0, spin in rad/s; omega2 in 1/s^2; contact_radius, cm_radius in m"
+    else:
+        square = "g/r" if G == 1 else "that unit squared"
+        text = f"b, v0, spin in {rate}; omega2 in {square}; contact_radius, cm_radius in r"
+    return f"\nUnits: theta in rad; {text}.\n"
 
 
 def _bifurcation(args: argparse.Namespace, disk, units, G, meta: dict) -> int:

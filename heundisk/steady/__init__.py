@@ -1,5 +1,12 @@
 r"""Steady motions of the Euler's disk: θ̇ ≡ 0, with θ, b = φ̇ and v0 = ψ̇ constant.
 
+Names: b = φ̇ is the precession rate; v0 = ψ̇ is the *rolling rate* (the contact point runs
+along the rim, and over the plane, at the speed r|ψ̇|); the *spin* of the disk about its axis is
+the body angular velocity's axial component Ω3 = ψ̇ + φ̇ cos θ (:attr:`SteadyMotion.spin`,
+from :func:`heundisk.equations.kinematics.body_angular_velocity`), which can have the sign
+opposite to ψ̇. The functions keep their names (``from_v0``, ``critical_spin``): a "spin" in a
+function name is the rolling rate ψ̇.
+
 The closed forms come from the sympy derivation in :mod:`heundisk.equations.steady` (steady
 condition :math:`A b^2 + B b v_0 + C g/r = 0`, nutation ω², stability polynomial, critical
 spin), generated into :mod:`heundisk.steady._closed_forms`; nothing here imports sympy.
@@ -93,12 +100,20 @@ class SteadyMotion(Record):
     Attributes
     ----------
     theta, b, v0 : mpmath.mpf
-        Tilt of the axis from the vertical, precession rate φ̇, spin ψ̇.
+        Tilt of the axis from the vertical, precession rate φ̇, rolling rate ψ̇ (the contact
+        point's speed is r|ψ̇|).
     omega2 : mpmath.mpf
         ω² of the small nutation along the invariant curve (rates², same units as b²).
     contact_radius, cm_radius : mpmath.mpf
         Radii of the circles of the contact point and of the centre of mass (units of r);
         ``inf`` for straight rolling (b = 0).
+    spin : mpmath.mpf
+        The spin about the axis, Ω3 = ψ̇ + φ̇ cos θ (the third component of the body angular
+        velocity; a rate, in the units of b), evaluated in the same balls as the other numbers:
+        every digit proven; a spin that cancels to below 10^-(dps+10) times the larger of |b|,
+        |v0| is given as 0 (a planar disk with its centre of mass at rest has Ω3 = 0). Its sign
+        can be opposite to ψ̇'s: the Euler's Disk toy at θ = 1.2 with ψ̇ = −3 has, on its
+        second circle (b = 15.21), Ω3 = +2.51.
     g_over_r : mpmath.mpf
         The gravity G = g/r the rates refer to.
     dps : int
@@ -110,9 +125,10 @@ class SteadyMotion(Record):
     >>> m = from_b(Disk.euler_toy(), "1.2", "0.8", dps=12)
     >>> m  # doctest: +NORMALIZE_WHITESPACE
     SteadyMotion(theta=1.2, b=0.8, v0=-0.334723451773, omega2=0.0021886608723,
-                 contact_radius=0.418404314716, cm_radius=0.2113864079, g_over_r=1.0, dps=12)
+                 contact_radius=0.418404314716, cm_radius=0.2113864079, spin=-0.0448372481912,
+                 g_over_r=1.0, dps=12)
     >>> m.to_numpy().shape, bool(m.to_pandas()["stable"][0]), m.to_numpy()[0, 0]
-    ((1, 7), True, np.float64(1.2))
+    ((1, 8), True, np.float64(1.2))
     """
 
     theta: mpmath.mpf
@@ -121,6 +137,7 @@ class SteadyMotion(Record):
     omega2: mpmath.mpf
     contact_radius: mpmath.mpf
     cm_radius: mpmath.mpf
+    spin: mpmath.mpf
     g_over_r: mpmath.mpf
     dps: int
 
@@ -154,15 +171,17 @@ class SteadyMotion(Record):
         return {"dps": self.dps, "guarantee": "proven", "units": units}
 
     def cells(self) -> list[str]:
-        """The CLI row ``theta,b,v0,omega2,stable,contact_radius,cm_radius`` as strings."""
+        """The CLI row ``theta,b,v0,omega2,stable,contact_radius,cm_radius,spin`` as strings."""
         n = self.dps
         nums = (self.theta, self.b, self.v0, self.omega2)
         out = [mpmath.nstr(x, n) for x in nums] + ["true" if self.stable else "false"]
         out += [_fmt(x, n) for x in (self.contact_radius, self.cm_radius)]
+        out.append(mpmath.nstr(self.spin, n))
         return out
 
 
-COLUMNS = ["theta", "b", "v0", "omega2", "stable", "contact_radius", "cm_radius"]
+# spin (Ω3) was added last: the columns before it and their order are the contract
+COLUMNS = ["theta", "b", "v0", "omega2", "stable", "contact_radius", "cm_radius", "spin"]
 """The columns of :meth:`SteadyMotion.cells` (a contract of ``heundisk steady``)."""
 
 
@@ -188,7 +207,7 @@ class _Context:
     """The disk, gravity and tilt as balls at one working precision."""
 
     def __init__(self, disk: Disk, G: Fraction, theta: object, work: int):
-        self.disk = disk
+        self.disk, self.work = disk, work
         self.a, self.bt, self.e = (arb_from_fraction(q) for q in (disk.alpha, disk.beta, disk.e))
         self.G = arb_from_fraction(G)
         if theta is _STRAIGHT:
@@ -208,7 +227,14 @@ class _Context:
             rc = abs(v0 / b)
             speed2 = F.centre_of_mass_speed_squared_arb(self.theta, b, v0, self.a, self.bt, self.e)
             rm = _sqrt_nonneg(speed2) / abs(b)
-        return {"theta": self.theta, "b": b, "v0": v0, "omega2": w2, "rc": rc, "rm": rm}
+        # the body angular velocity's axial component (equations.kinematics): Ω3 = ψ̇ + φ̇ cos θ
+        spin = v0 + b * self.theta.cos()
+        if spin.contains(0) and spin.rad() <= _ten(5 - self.work) * max(abs(b), abs(v0)).upper():
+            # an Ω3 that cancels (a planar disk with its centre of mass at rest, the upright
+            # with v0 = 0) never certifies relatively: shown as 0, |Ω3| <= 10^-(dps+10)·rates
+            spin = flint.arb(0)
+        out = {"theta": self.theta, "b": b, "v0": v0, "omega2": w2, "rc": rc, "rm": rm}
+        return {**out, "spin": spin}
 
 
 _STRAIGHT = object()
@@ -419,7 +445,9 @@ def _motions(rows: list[dict[str, mpmath.mpf]], G: Fraction, dps: int) -> list[S
     with mpmath.workdps(dps):
         g = mpf_from_fraction(G)
     out = [
-        SteadyMotion(r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], g, dps)
+        SteadyMotion(
+            r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], r["spin"], g, dps
+        )
         for r in rows
     ]
     return sorted(out, key=lambda m: (m.b, m.v0))
