@@ -215,7 +215,7 @@ def add_solution_options(p: argparse.ArgumentParser) -> None:
     )
     g.add_argument("--theta0", default=None, help="tilt of the initial state (pi/3, 1.2)")
     g.add_argument("--b0", default=None, help="precession rate dphi/dt at theta0")
-    g.add_argument("--v0", default=None, help="spin dpsi/dt at theta0")
+    g.add_argument("--v0", default=None, help="rolling rate dpsi/dt at theta0")
 
 
 def solution_from_args(args: argparse.Namespace) -> str | InitialState:
@@ -263,7 +263,7 @@ def add_state_options(p: argparse.ArgumentParser, required: bool) -> None:
         "--theta0": "tilt of the axis from the vertical (pi/2 upright)",
         "--theta-dot0": "tilt rate dtheta/dt",
         "--b0": "precession rate dphi/dt",
-        "--v0": "spin dpsi/dt",
+        "--v0": "rolling rate dpsi/dt (contact speed r|dpsi/dt|)",
     }
     for opt, text in helps.items():
         if required:

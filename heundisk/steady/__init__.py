@@ -9,7 +9,7 @@ function name is the rolling rate ψ̇.
 
 The closed forms come from the sympy derivation in :mod:`heundisk.equations.steady` (steady
 condition :math:`A b^2 + B b v_0 + C g/r = 0`, nutation ω², stability polynomial, critical
-spin), generated into :mod:`heundisk.steady._closed_forms`; nothing here imports sympy.
+rolling rate), generated into :mod:`heundisk.steady._closed_forms`; nothing here imports sympy.
 
 Units: lengths in the rim radius r, rates in √(g/r) by default; with ``g_over_r`` = G the rates
 are in the units in which g/r = G (e.g. rad/s with G in s⁻²), lengths still in r.
@@ -32,7 +32,7 @@ r|v0| on a circle of radius :math:`r|v_0/b|`, the centre of mass on a concentric
 
 Examples
 --------
-The uniform thin disk rolling upright is stable above the critical spin √(g/(3r)):
+The uniform thin disk rolling upright is stable above the critical rolling rate √(g/(3r)):
 
 >>> from heundisk import Disk
 >>> vc = critical_spin(Disk.thin(), dps=30)
@@ -521,7 +521,7 @@ def from_b(
 def from_v0(
     disk: Disk, theta: object, v0: object, *, g_over_r: object = 1, dps: int = 30
 ) -> SteadyMotions:
-    r"""Every steady motion at tilt θ with spin v0: the roots b of :math:`A b^2 + B v_0 b + C G`.
+    r"""Every steady motion at tilt θ with rolling rate v0 = ψ̇: the roots b of A b² + B v0 b + C G.
 
     Zero, one or two circles; at the straight-rolling tilt (C = 0) one root is b = 0.
 
@@ -656,7 +656,7 @@ def straight_rolling_tilt(disk: Disk, *, dps: int = 30) -> mpmath.mpf:
 def straight_rolling(
     disk: Disk, v0: object, *, g_over_r: object = 1, dps: int = 30
 ) -> SteadyMotion:
-    """The straight rolling (b = 0) with spin v0 at the tilt of :func:`straight_rolling_tilt`.
+    """Straight rolling (b = 0) at rolling rate v0, at the tilt of :func:`straight_rolling_tilt`.
 
     Examples
     --------
@@ -676,7 +676,11 @@ def straight_rolling(
 
 
 def critical_spin(disk: Disk, *, g_over_r: object = 1, dps: int = 30) -> mpmath.mpf:
-    r"""The spin above which straight rolling is stable, :math:`\dot\psi_c > 0`.
+    r"""The rolling rate above which straight rolling is stable, :math:`\dot\psi_c > 0`.
+
+    The name keeps the historical "spin": the quantity is the rolling rate ψ̇ = v0 (the contact
+    point's speed is r ψ̇_c); on straight rolling (b = 0) it equals the spin about the axis,
+    Ω3 = ψ̇ + φ̇ cos θ.
 
     The closed form (:func:`heundisk.equations.steady.critical_spin_squared`):
 
@@ -746,7 +750,7 @@ def stability_boundary(
     ω² on the steady manifold has the sign of :math:`p_2 b^4 + p_1 G b^2 + p_0 G^2`
     (:func:`heundisk.equations.steady.stability_polynomial`); its positive roots in b² give the
     boundary. ω² is even in b, so -b is on the boundary too. At the straight-rolling tilt the
-    list starts with b = 0: the boundary meets the θ axis there (the critical spin).
+    list starts with b = 0: the boundary meets the θ axis there (the critical rolling rate).
 
     Examples
     --------
