@@ -29,6 +29,7 @@ with :func:`new_figure` and labelling with :func:`axis_label` and :func:`panel_l
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 from collections.abc import Iterator, Sequence
 from fractions import Fraction
@@ -44,7 +45,9 @@ if TYPE_CHECKING:
 __all__ = [
     "MARKERS",
     "PALETTE",
+    "SCALES",
     "STYLE",
+    "apply_ylim",
     "axis_label",
     "check_figure_path",
     "motion_figure",
@@ -124,7 +127,48 @@ def new_figure(nrows: int = 1, ncols: int = 1, size: tuple[float, float] = (6.4,
 
     fig = Figure(figsize=size, layout="constrained")
     axes = np.asarray(fig.subplots(nrows, ncols, squeeze=False))
+    for i, ax in enumerate(axes.ravel()):
+        ax.set_label(f"({chr(ord('a') + i)})")  # the panel's name for apply_ylim
     return fig, axes
+
+
+def _panels(fig: Figure) -> dict[str, Axes]:
+    """The panels of a heundisk figure by letter ("a", "b", ...), from their labels "(a)"."""
+    out = {}
+    for ax in fig.axes:
+        label = str(ax.get_label())
+        if len(label) == 3 and label[0] == "(" and label[2] == ")" and label[1].isalpha():
+            out[label[1]] = ax
+    return out
+
+
+def apply_ylim(fig: Figure, limits: Sequence[tuple[str | None, float, float]]) -> None:
+    """Set the y range of panels: ``(letter, low, high)``, the letter None for every panel.
+
+    Raises
+    ------
+    ParameterError
+        For a letter the figure has no panel of, or low >= high (naming ``--ylim``).
+
+    Examples
+    --------
+    >>> with style():
+    ...     fig, axes = new_figure(1, 2)
+    >>> apply_ylim(fig, [(None, 0, 1), ("b", -2, 2)])
+    >>> [tuple(map(float, ax.get_ylim())) for ax in axes.ravel()]
+    [(0.0, 1.0), (-2.0, 2.0)]
+    """
+    from .errors import ParameterError
+
+    panels = _panels(fig)
+    for letter, low, high in limits:
+        if not low < high:
+            raise ParameterError("--ylim", f"{low},{high}", "LOW,HIGH with LOW < HIGH")
+        if letter is not None and letter not in panels:
+            names = ", ".join(sorted(panels))
+            raise ParameterError("--ylim", f"{letter}:{low},{high}", f"a panel among {names}")
+        for ax in [panels[letter]] if letter is not None else panels.values():
+            ax.set_ylim(low, high)
 
 
 def panel_letters(axes: Sequence[Axes]) -> None:
@@ -174,6 +218,11 @@ def theta_axis(ax: Axes, top_degrees: bool = False) -> None:
         top.set_xlabel("θ (deg)")
 
 
+# dotted rates in mathtext: the combining dot of "ψ̇" is lost at screen resolutions (100 dpi)
+THETA_DOT, PHI_DOT, PSI_DOT = r"$\dot\theta$", r"$\dot\varphi$", r"$\dot\psi$"
+ABS_PSI_DOT = r"$|\dot\psi|$"
+
+
 def axis_label(quantity: str, unit: str | None) -> str:
     """A label "quantity (unit)", or the quantity alone for a pure number.
 
@@ -215,7 +264,13 @@ def _gegenbauer(disk: Disk, thetas: Sequence[float], dps: int = 17):
     return out
 
 
-def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 24) -> Figure:
+def planar_figure(
+    points: int = 400,
+    digits_dps: int = 30,
+    digits_points: int = 24,
+    *,
+    size: tuple[float, float] | None = None,
+) -> Figure:
     """Build the planar-limit figure (a matplotlib Figure, not yet saved).
 
     Parameters
@@ -226,6 +281,8 @@ def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 
         Precision requested in the method-agreement panel (d).
     digits_points : int
         Tilts in panel (d).
+    size : (float, float), optional
+        Width and height in inches (default 7.2 x 5.6).
 
     Returns
     -------
@@ -238,10 +295,12 @@ def planar_figure(points: int = 400, digits_dps: int = 30, digits_points: int = 
     ['tilt θ (rad)', 'tilt θ (rad)', 'tilt θ (rad)', 'tilt θ (rad)']
     """
     with style():
-        return _planar_figure(points, digits_dps, digits_points)
+        return _planar_figure(points, digits_dps, digits_points, size or (7.2, 5.6))
 
 
-def _planar_figure(points: int, digits_dps: int, digits_points: int) -> Figure:
+def _planar_figure(
+    points: int, digits_dps: int, digits_points: int, size: tuple[float, float]
+) -> Figure:
     import mpmath
     import numpy as np
 
@@ -251,7 +310,7 @@ def _planar_figure(points: int, digits_dps: int, digits_points: int) -> Figure:
 
     theta = np.linspace(0.02, np.pi / 2, points)
     marks = np.linspace(0.15, np.pi / 2, 8)
-    fig, grid = new_figure(2, 2, size=(7.2, 5.6))
+    fig, grid = new_figure(2, 2, size=size)
     ax1, ax2, ax3, ax4 = grid.ravel()
 
     bodies = [("thin disk", Disk.thin()), ("hoop", Disk.hoop())]
@@ -335,26 +394,61 @@ def _planar_figure(points: int, digits_dps: int, digits_points: int) -> Figure:
 
 
 QUANTITIES = {
-    "b": ("b = dφ/dt", "b"),
+    "b": ("precession rate b = dφ/dt", "b"),
     "db_dtheta": ("db/dθ", "db_dtheta"),
-    "v0": ("v0 = dψ/dt", "v0"),
+    "v0": ("rolling rate v0 = dψ/dt", "v0"),
 }
+
+SCALES = ("auto", "sin2", "symlog", "none")
+"""The y scales of :func:`table_figure`.
+
+``auto`` (the default): the regular solution b1 as it is, every other curve (the logarithmic
+solution b2 and the particular states, whose b2 part grows as θ⁻² at θ = 0) multiplied by
+sin²θ (db/dθ, which grows as θ⁻³, by sin³θ), as panel (b) of the planar figure does; when both
+kinds are drawn they get a panel each. ``sin2``: every curve so scaled, on one panel.
+``symlog``: the values as they are on a symmetric-log axis (linear within ±1). ``none``: as
+they are, on a linear axis."""
+
+# b and v0 of b2 grow as θ^-2 at θ = 0 (b2 ~ θ^-2 is its normalisation), db/dθ as θ^-3
+_POWER = {"b": 2, "db_dtheta": 3, "v0": 2}
+_SUPERSCRIPT = {2: "²", 3: "³"}
+
+
+def _singular(table: Any) -> bool:
+    """Whether a table's curve has a b2 part (every solution but the regular one)."""
+    return not (isinstance(table.solution, str) and table.solution == "regular")
 
 
 def table_figure(
-    curves: Sequence[tuple[str, Any]], y: str = "b", unit: str | None = None
+    curves: Sequence[tuple[str, Any]],
+    y: str = "b",
+    unit: str | None = None,
+    *,
+    scale: str = "auto",
+    size: tuple[float, float] | None = None,
 ) -> Figure:
-    """b, db/dθ or v0 of several solutions (labelled :class:`~heundisk.Table` s) on one axis.
+    """b, db/dθ or v0 of several solutions (labelled :class:`~heundisk.Table` s), readable at θ → 0.
+
+    b2 grows as θ⁻² at θ = 0 (its normalisation); on a linear axis it flattens every other
+    curve. By default (``scale="auto"``, :data:`SCALES`) the curves with a b2 part are drawn
+    times sin²θ (db/dθ times sin³θ), which stays finite, on their own panel when regular
+    curves are drawn too.
 
     Parameters
     ----------
     curves : sequence of (str, Table)
-        Legend label and table of each curve.
+        Legend label and table of each curve. Curves of the same disk share a colour; the
+        regular solution is drawn solid, the logarithmic one dashed, a state dash-dotted.
     y : {"b", "db_dtheta", "v0"}
         The column drawn.
     unit : str, optional
-        Unit of the column for the axis label (``"rad/s"``, ``"√(g/r)"``); None for a
-        normalised solution.
+        Unit of the column for the axis label (``"rad/s"``, ``"√(g/r)"``) of a state; None
+        for the basis solutions b1, b2, which are dimensionless: b = p b1 + q b2 with the
+        constants p, q carrying the unit of rate, so the axis says "per unit p, q".
+    scale : {"auto", "sin2", "symlog", "none"}
+        See :data:`SCALES`.
+    size : (float, float), optional
+        Width and height in inches (default 5.0 x 3.6 for one panel, 8.4 x 3.6 for two).
 
     Examples
     --------
@@ -362,30 +456,56 @@ def table_figure(
     >>> t = solve(Disk.thin(), ["pi/8", "pi/4", "pi/2"], dps=16)
     >>> fig = table_figure([("thin disk, b₁", t)], y="v0")
     >>> fig.axes[0].get_ylabel()
-    'v0 = dψ/dt'
+    'rolling rate v0 = dψ/dt (per unit p, q)'
+    >>> t2 = solve(Disk.thin(), ["pi/8", "pi/4", "pi/2"], solution="log", dps=16)
+    >>> fig = table_figure([("b₁", t), ("b₂", t2)])
+    >>> [ax.get_ylabel() for ax in fig.axes]
+    ['precession rate b = dφ/dt (per unit p, q)', 'sin²θ · b (per unit p, q)']
     """
     from .errors import ParameterError
 
     if y not in QUANTITIES:
         raise ParameterError("--y", y, "one of " + ", ".join(QUANTITIES))
+    if scale not in SCALES:
+        raise ParameterError("--scale", scale, "one of " + ", ".join(SCALES))
+    if not curves:
+        raise ParameterError("curves", "nothing", "at least one (label, table)")
     quantity, column = QUANTITIES[y]
+    unit = unit or "per unit p, q"
+    k = _POWER[y]
+    power = f"sin{_SUPERSCRIPT[k]}θ · {quantity.split(' = ')[0].split()[-1]}"
+    # which curves are scaled, and on which panel
+    if scale == "auto":
+        scaled = [_singular(t) for _, t in curves]
+        two = any(scaled) and not all(scaled)
+    else:
+        scaled = [scale == "sin2"] * len(curves)
+        two = False
+    panel_of = [int(two and sc) for sc in scaled]
+    colours: dict[str, str] = {}
     with style():
-        fig, axes = new_figure(size=(5.0, 3.6))
-        ax = axes[0, 0]
-        for k, (label, table) in enumerate(curves):
+        fig, axes = new_figure(1, 2 if two else 1, size=size or ((8.4, 3.6) if two else (5.0, 3.6)))
+        axs = list(axes.ravel())
+        for i, (label, table) in enumerate(curves):
+            key = getattr(getattr(table, "disk", None), "name", None) or label.split(",")[0]
+            colour = colours.setdefault(key, PALETTE[len(colours) % (len(PALETTE) - 1)])
+            solution = getattr(table, "solution", None)
+            ls = "-" if solution == "regular" else "--" if solution == "log" else "-."
             xs = [float(t) for t in table.theta]
             ys = [float(v) for v in getattr(table, column)]
-            ax.plot(
-                xs,
-                ys,
-                color=PALETTE[k % len(PALETTE)],
-                ls=("-", "--", "-.", ":")[(k // len(PALETTE)) % 4],
-                label=label,
-            )
-        ax.axhline(0, color=PALETTE[-1], lw=0.6)
-        theta_axis(ax, top_degrees=True)
-        ax.set_ylabel(axis_label(quantity, unit))
-        ax.legend(loc="best")
+            if scaled[i]:
+                ys = [v * math.sin(x) ** k for x, v in zip(xs, ys, strict=True)]
+            axs[panel_of[i]].plot(xs, ys, color=colour, ls=ls, label=label)
+        for j, ax in enumerate(axs):
+            ax.axhline(0, color=PALETTE[-1], lw=0.6)
+            theta_axis(ax, top_degrees=True)
+            on_this = [sc for sc, pj in zip(scaled, panel_of, strict=True) if pj == j]
+            ax.set_ylabel(axis_label(power if on_this and all(on_this) else quantity, unit))
+            if scale == "symlog":
+                ax.set_yscale("symlog", linthresh=1.0)
+            ax.legend(loc="best")
+        if two:
+            panel_letters(axs)
     return fig
 
 
@@ -413,13 +533,15 @@ def check_figure_path(path: str | os.PathLike[str], option: str = "--out") -> st
     return ext
 
 
-def save_figure(fig: Figure, path: str | os.PathLike[str]) -> None:
+def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: float | None = None) -> None:
     """Save `fig` to `path` (png, pdf or svg from the extension), reproducibly and atomically.
 
     No timestamp and no version string enter the file, so the same figure gives the same bytes;
     PDF and PS fonts are TrueType (``fonttype`` 42); the file appears whole or not at all
     (:func:`heundisk.output.write_atomically`, the one writer of every heundisk file).
-    Only the figure's own canvas is used: pyplot and the backend are left alone.
+    Only the figure's own canvas is used: pyplot and the backend are left alone. `dpi`: the
+    resolution of a PNG (default :data:`STYLE`'s ``savefig.dpi``, 200; PDF and SVG are vector
+    drawings, where it only sets the resolution of embedded images).
 
     Raises
     ------
@@ -445,11 +567,19 @@ def save_figure(fig: Figure, path: str | os.PathLike[str]) -> None:
     }[ext]
     with style():
         write_atomically(
-            path, lambda fh: fig.savefig(fh, format=ext, metadata=metadata), option="--out"
+            path,
+            lambda fh: fig.savefig(fh, format=ext, metadata=metadata, dpi=dpi),
+            option="--out",
         )
 
 
-def steady_figure(disk: Disk | None = None, points: int = 400, b_max: float = 3.0):
+def steady_figure(
+    disk: Disk | None = None,
+    points: int = 400,
+    b_max: float = 3.0,
+    *,
+    size: tuple[float, float] | None = None,
+):
     r"""The stability diagram of circular rolling: b against θ, stable and unstable regions.
 
     Every point (θ, b ≠ 0) of the plane is one steady motion (v0 follows uniquely from the steady
@@ -467,6 +597,8 @@ def steady_figure(disk: Disk | None = None, points: int = 400, b_max: float = 3.
         Grid points per axis.
     b_max : float
         The b axis spans [-b_max, b_max] (units of √(g/r)).
+    size : (float, float), optional
+        Width and height in inches (default 6.4 x 4.6).
 
     Returns
     -------
@@ -480,10 +612,10 @@ def steady_figure(disk: Disk | None = None, points: int = 400, b_max: float = 3.
     """
     disk = Disk.euler_toy() if disk is None else disk
     with style():
-        return _steady_figure(disk, points, b_max)
+        return _steady_figure(disk, points, b_max, size or (6.4, 4.6))
 
 
-def _steady_figure(disk: Disk, points: int, b_max: float) -> Figure:
+def _steady_figure(disk: Disk, points: int, b_max: float, size: tuple[float, float]) -> Figure:
     import numpy as np
     from matplotlib.patches import Patch
 
@@ -500,7 +632,7 @@ def _steady_figure(disk: Disk, points: int, b_max: float) -> Figure:
     v0 = -(A * Bm**2 + C) / (B * Bm)
     w2 = F.omega2_np(T, Bm, v0, 1.0, a, bt, e)
 
-    fig, axes = new_figure(1, 1, size=(6.4, 4.6))
+    fig, axes = new_figure(1, 1, size=size)
     ax = axes[0, 0]
     ax.contourf(T, Bm, np.sign(w2), levels=[-2, 0, 2], colors=[vermillion, green], alpha=0.35)
     p2, p1, p0 = F.stability_polynomial_np(theta, a, bt, e)
@@ -523,8 +655,12 @@ def _steady_figure(disk: Disk, points: int, b_max: float) -> Figure:
         xlim=(theta[0], theta[-1]),  # the closed forms are sampled there, nothing beyond
         ylim=(-b_max, b_max),
         ylabel=axis_label("precession rate b = dφ/dt", "√(g/r)"),
-        title=f"steady rolling of {disk.name or repr(disk)}: α = {disk.alpha}, β = {disk.beta}, "
+    )
+    # above the figure, not on the top axis's "θ (deg)" label (constrained layout places it)
+    fig.suptitle(
+        f"steady rolling of {disk.name or repr(disk)}: α = {disk.alpha}, β = {disk.beta}, "
         f"e = {disk.e}",
+        fontsize=9,
     )
     handles = [
         Patch(color=green, alpha=0.35),
@@ -538,14 +674,53 @@ def _steady_figure(disk: Disk, points: int, b_max: float) -> Figure:
         "unstable (ω² < 0)",
         "boundary ω² = 0",
         "centre of mass at rest",
-        f"straight rolling, tan θ = 2/e; stable for |ψ̇| > {v_crit:.4g} √(g/r)",
+        f"straight rolling, tan θ = 2/e; stable for rolling rate {ABS_PSI_DOT} > "
+        f"{v_crit:.4g} √(g/r)",
     ]
     ax.legend(handles, labels, loc="lower left", frameon=True, framealpha=0.9)
     return fig
 
 
-def motion_figure(motion, *, periods: int = 3, points: int = 600):
-    """θ(t), φ̇(t), the contact path and N(t) of one state (a Figure; pyplot is not touched).
+def _pretty(unit: str) -> str:
+    return unit.replace("sqrt(g/r)", "√(g/r)").replace("sqrt(r/g)", "√(r/g)").replace("^2", "²")
+
+
+def _motion_units(motion, units) -> tuple[dict[str, str], float, float | None]:
+    """(axis units by kind, metres per r, newtons per M g or None) of a figure of `motion`.
+
+    In SI the motion was built with g/r in s⁻² (:func:`heundisk.cli.options.g_over_r_from_args`):
+    its times are then in s and its rates in rad/s already; lengths and forces need a factor.
+    """
+    from fractions import Fraction
+
+    from .errors import ParameterError
+
+    if units is None or not units.is_si:
+        kinds = {"time": "√(r/g)", "rate": "√(g/r)", "length": "r", "force": "M g"}
+        return kinds, 1.0, 1.0
+    G = units.g / units.radius
+    if Fraction(str(motion.pot.g_over_r)) != G:
+        raise ParameterError(
+            "units", repr(units), f"the units of the motion, built with g_over_r = g/r = {G}"
+        )
+    kinds = {k: _pretty(units.unit(k)) for k in ("time", "rate", "length")}
+    newtons = None if units.mass is None else float(units.factor("force", dps=17))
+    kinds["force"] = "N" if newtons is not None else "M g"
+    return kinds, float(units.factor("length", dps=17)), newtons
+
+
+def motion_figure(
+    motion,
+    *,
+    periods: int = 3,
+    points: int = 600,
+    units=None,
+    size: tuple[float, float] | None = None,
+):
+    """θ(t), φ̇(t), ψ̇(t), the contact path and N(t) of one state (a Figure; no pyplot).
+
+    The nutation period and the range of θ are written under the title, and the θ range drawn
+    in panel (a).
 
     Parameters
     ----------
@@ -555,6 +730,12 @@ def motion_figure(motion, *, periods: int = 3, points: int = 600):
         Nutation periods shown (a steady motion: `periods` precession turns).
     points : int
         Times sampled.
+    units : heundisk.units.Units, optional
+        SI :class:`~heundisk.units.Units`: the axes in s, rad/s, m and N (M g without a mass).
+        The motion must have been built with ``g_over_r`` = g/r in s⁻² (as ``heundisk plot
+        motion --radius --g`` does); otherwise ParameterError.
+    size : (float, float), optional
+        Width and height in inches (default 8.4 x 7.2).
 
     Returns
     -------
@@ -564,15 +745,21 @@ def motion_figure(motion, *, periods: int = 3, points: int = 600):
     --------
     >>> from heundisk.motion import Motion, MotionState
     >>> fig = motion_figure(Motion(Disk.euler_toy(), MotionState("1.0", 0, 1, -2)), points=50)
-    >>> [ax.get_label() for ax in fig.axes]
-    ['(a)', '(b)', '(c)', '(d)']
+    >>> sorted(ax.get_label() for ax in fig.axes)
+    ['(a)', '(b)', '(c)', '(d)', '(e)']
+    >>> fig.axes[2].get_ylabel().startswith("rolling rate")
+    True
     """
+    kinds, metres, newtons = _motion_units(motion, units)
     with style():
-        return _motion_figure(motion, periods, points)
+        return _motion_figure(motion, periods, points, kinds, metres, newtons, size or (8.4, 7.2))
 
 
-def _motion_figure(motion, periods: int, points: int) -> Figure:
+def _motion_figure(
+    motion, periods: int, points: int, kinds, metres: float, newtons, size
+) -> Figure:
     import numpy as np
+    from matplotlib.figure import Figure as _Figure
 
     s = motion.summary()
     if s.period is not None:
@@ -590,41 +777,94 @@ def _motion_figure(motion, periods: int, points: int) -> Figure:
         return np.array([float(x) for x in c[key]])
 
     black = PALETTE[-1]
-    fig, grid = new_figure(2, 2, size=(8.0, 6.0))
-    axes = grid.ravel()
-    a, b_, cc, d = axes
-    time = axis_label("time t", "√(r/g)")
+    fig = _Figure(figsize=size, layout="constrained")
+    mosaic = fig.subplot_mosaic([["a", "d"], ["b", "d"], ["c", "e"]])
+    for letter, ax in mosaic.items():
+        ax.set_label(f"({letter})")
+    a, b_, cc, d, e = (mosaic[k] for k in "abcde")
+    time = axis_label("time t", kinds["time"])
+    rate = kinds["rate"]
     a.plot(t, col("theta"), color=PALETTE[0])
+    if s.theta_min is not None and s.theta_max is not None and s.kind != "steady":
+        for x in (s.theta_min, s.theta_max):
+            a.axhline(float(x), color=black, lw=0.7, ls=":")
     a.set(xlabel=time, ylabel=axis_label("tilt θ", "rad"))
     b_.plot(t, col("phi_dot"), color=PALETTE[1])
-    b_.set(xlabel=time, ylabel=axis_label("precession rate φ̇", "√(g/r)"))
-    cc.plot(col("x1"), col("x2"), color=PALETTE[2], lw=1)
-    cc.plot([0], [0], "o", color=black, label="t = 0")
-    cc.set(xlabel=axis_label("contact point x₁", "r"), ylabel=axis_label("contact point x₂", "r"))
-    cc.set_aspect("equal", adjustable="datalim")
-    cc.legend(loc="best")
-    N = col("normal_force")
-    d.plot(t, N, color=PALETTE[3])
-    d.axhline(0.0, color=black, lw=0.8, ls="--")
+    b_.set(xlabel=time, ylabel=axis_label(f"precession rate {PHI_DOT}", rate))
+    cc.plot(t, col("psi_dot"), color=PALETTE[4])
+    cc.set(xlabel=time, ylabel=axis_label(f"rolling rate {PSI_DOT}", rate))
+    d.plot(col("x1") * metres, col("x2") * metres, color=PALETTE[2], lw=1)
+    d.plot([0], [0], "o", color=black, label="t = 0")
+    d.set(
+        xlabel=axis_label("contact point x₁", kinds["length"]),
+        ylabel=axis_label("contact point x₂", kinds["length"]),
+    )
+    d.set_aspect("equal", adjustable="datalim")
+    d.legend(loc="best")
+    N = col("normal_force") * (newtons or 1.0)
+    e.plot(t, N, color=PALETTE[3])
+    e.axhline(0.0, color=black, lw=0.8, ls="--")
     if s.lifts_off:
-        d.fill_between(
+        e.fill_between(
             t, N, 0.0, where=N < 0, color=PALETTE[1], alpha=0.3, label="N < 0: the model fails"
         )
-        d.legend(loc="best")
-    d.set(xlabel=time, ylabel=axis_label("normal force N", "M g"))
-    panel_letters(axes)
-    for ax, letter in zip(axes, "abcd", strict=True):
-        ax.set_label(f"({letter})")
+        e.legend(loc="best")
+    e.set(xlabel=time, ylabel=axis_label("normal force N", kinds["force"]))
+    panel_letters([mosaic[k] for k in "abcde"])
+    st = motion.state
+    th0, td0, b0, v0 = (_short(x) for x in (st.theta0, st.theta_dot0, st.b0, st.v0))
     fig.suptitle(
-        f"{motion.disk.name or 'disk'}: θ0 = {motion.state.theta0}, θ̇0 = "
-        f"{motion.state.theta_dot0}, φ̇0 = {motion.state.b0}, ψ̇0 = {motion.state.v0} "
-        f"({s.kind})",
-        fontsize=10,
+        f"{motion.disk.name or 'disk'}: θ0 = {th0}, {THETA_DOT}0 = {td0}, "
+        f"{PHI_DOT}0 = {b0}, {PSI_DOT}0 = {v0} ({rate}; {s.kind})\n"
+        + _motion_facts(s, kinds["time"]),
+        fontsize=9,
     )
     return fig
 
 
-def bifurcation_figure(disk: Disk | None = None, points: int = 60, data=None):
+def _short(x) -> str:
+    """An input number as a reader wrote it: -24/5 as -4.8, 1/3 as 0.333333 (6 digits)."""
+    from fractions import Fraction
+
+    if isinstance(x, Fraction) and x.denominator == 1:
+        return str(x.numerator)
+    try:
+        return f"{float(x):.6g}"
+    except (TypeError, ValueError):
+        return str(x)
+
+
+def _motion_facts(s, time_unit: str) -> str:
+    """The second line of the motion figure's title: the period and the range of θ."""
+
+    def num(x) -> str:
+        return f"{float(x):.6g}"
+
+    def deg(x) -> str:
+        return f"{math.degrees(float(x)):.4g}°"
+
+    parts = []
+    if s.period is not None:
+        parts.append(f"nutation period T = {num(s.period)} {time_unit}")
+    if s.kind == "steady" and s.theta_min is not None:
+        parts.append(f"θ ≡ {num(s.theta_min)} rad ({deg(s.theta_min)})")
+    elif s.theta_min is not None and s.theta_max is not None:
+        parts.append(
+            f"θ in [{num(s.theta_min)}, {num(s.theta_max)}] rad "
+            f"({deg(s.theta_min)} to {deg(s.theta_max)})"
+        )
+    if s.time_to_end is not None:
+        parts.append(f"{s.kind.replace('_', ' ')} at t = {num(s.time_to_end)} {time_unit}")
+    return "; ".join(parts) or s.kind
+
+
+def bifurcation_figure(
+    disk: Disk | None = None,
+    points: int = 60,
+    data=None,
+    *,
+    size: tuple[float, float] | None = None,
+):
     r"""The energy–momentum diagram: the steady motions as curves in the (p, q) and (p, E) planes.
 
     (p, q) are the coefficients of the steady b(θ) in the basis (b1, b2), E the energy
@@ -632,9 +872,9 @@ def bifurcation_figure(disk: Disk | None = None, points: int = 60, data=None):
     circular steady motions at one tilt (b > 0; the time reversal (p, q) → (−p, −q) is not
     drawn), solid where ω² > 0 (a strict minimum of the reduced potential: Lyapunov stable),
     dashed where ω² < 0. The thick black line is straight rolling at the straight-rolling tilt
-    (dotted below the critical spin), the thick blue one the other family at that tilt (a planar
-    disk spinning about its vertical diameter; thick disks: circles of radius |A/B|). They meet
-    at the rest state (open circle); the star is the critical spin.
+    (dotted below the critical rolling rate), the thick blue one the other family at that tilt (a
+    planar disk spinning about its vertical diameter; thick disks: circles of radius |A/B|). They
+    meet at the rest state (open circle); the star is the critical rolling rate ψ̇_c.
 
     Parameters
     ----------
@@ -644,6 +884,8 @@ def bifurcation_figure(disk: Disk | None = None, points: int = 60, data=None):
         Steady motions per curve.
     data : BifurcationData, optional
         Precomputed data (then `points` is ignored).
+    size : (float, float), optional
+        Width and height in inches (default 7.6 x 3.9).
 
     Returns
     -------
@@ -661,7 +903,7 @@ def bifurcation_figure(disk: Disk | None = None, points: int = 60, data=None):
     if data is None:
         data = bifurcation(disk, points=points, dps=12)
     with style():
-        return _bifurcation_figure(data)
+        return _bifurcation_figure(data, size or (7.6, 3.9))
 
 
 def _runs(rows):
@@ -677,11 +919,11 @@ def _runs(rows):
     return runs
 
 
-def _bifurcation_figure(data) -> Figure:
+def _bifurcation_figure(data, size: tuple[float, float]) -> Figure:
     from matplotlib.lines import Line2D
 
     disk = data.disk
-    fig, axes = new_figure(1, 2, size=(7.6, 3.9))
+    fig, axes = new_figure(1, 2, size=size)
     ax_pq, ax_pe = axes[0, 0], axes[0, 1]
     black, blue = PALETTE[7], PALETTE[0]
     tilt_colors = [PALETTE[i] for i in (1, 2, 3, 4, 5)]
@@ -752,7 +994,7 @@ def _bifurcation_figure(data) -> Figure:
         "stable, ω² > 0 (Lyapunov)",
         "unstable, ω² < 0 (dashed / dotted)",
         "rest at the straight-rolling tilt",
-        f"critical spin ψ̇ = {float(crit.v0):.4g} √(g/r)",
+        f"critical rolling rate {PSI_DOT} = {float(crit.v0):.4g} √(g/r)",
     ]
     ax_pq.set(xlabel=axis_label("p", "√(g/r)"), ylabel=axis_label("q", "√(g/r)"))
     ax_pe.set(xlabel=axis_label("p", "√(g/r)"), ylabel=axis_label("energy E", "M g r"))

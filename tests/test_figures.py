@@ -109,7 +109,7 @@ def test_plot_table_labels_rates_in_si(tmp_path):
 
     t = solve(Disk.thin(), ["0.5", "1"], dps=16)
     assert table_figure([("x", t)], y="b", unit="rad/s").axes[0].get_ylabel() == (
-        "b = dφ/dt (rad/s)"
+        "precession rate b = dφ/dt (rad/s)"
     )
 
 

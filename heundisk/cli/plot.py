@@ -15,6 +15,7 @@ from collections.abc import Callable
 from ..core.numbers import check_dps
 from ..errors import ParameterError
 from ..grid import parse_grid
+from ..plots import SCALES  # light: heundisk.plots imports matplotlib inside its functions
 from .motion import motion_from_args, warn
 from .options import (
     Parser,
@@ -28,9 +29,10 @@ from .options import (
 )
 from .table import si_state, to_units
 
-__all__ = ["PLOT_GRID", "PLOT_KINDS", "add"]
+__all__ = ["PLOT_GRID", "PLOT_KINDS", "add", "parse_size", "parse_ylim"]
 
-PLOT_GRID = "pi/120:pi/2:120"
+# 5 degrees to 90 degrees in steps of 1 degree: away from theta = 0, where b2 ~ theta^-2
+PLOT_GRID = "pi/36:pi/2:86"
 
 
 def _wrote(path: str) -> int:
@@ -43,6 +45,94 @@ def _check_points(points: int, low: int, high: int) -> None:
         raise ParameterError("--points", points, f"an integer in [{low}, {high}]")
 
 
+def _number(text: str, option: str, allowed: str) -> float:
+    import math
+
+    try:
+        x = float(text)
+    except ValueError:
+        raise ParameterError(option, text, allowed) from None
+    if not math.isfinite(x):
+        raise ParameterError(option, text, allowed)
+    return x
+
+
+def parse_ylim(text: str) -> tuple[str | None, float, float]:
+    """``[PANEL:]LOW,HIGH`` as (panel letter or None for every panel, low, high).
+
+    Examples
+    --------
+    >>> parse_ylim("-5,5"), parse_ylim("b:0,1e3")
+    ((None, -5.0, 5.0), ('b', 0.0, 1000.0))
+    """
+    allowed = "[PANEL:]LOW,HIGH with LOW < HIGH (PANEL a letter: a, b, ...)"
+    panel, _, rest = text.rpartition(":")
+    if panel and not (len(panel) == 1 and panel.isalpha()):
+        raise ParameterError("--ylim", text, allowed)
+    parts = rest.split(",")
+    if len(parts) != 2:
+        raise ParameterError("--ylim", text, allowed)
+    low, high = (_number(x, "--ylim", allowed) for x in parts)
+    if not low < high:
+        raise ParameterError("--ylim", text, allowed)
+    return (panel.lower() or None, low, high)
+
+
+def parse_size(text: str) -> tuple[float, float]:
+    """``WIDTH,HEIGHT`` in inches, each in [1, 50].
+
+    Examples
+    --------
+    >>> parse_size("7,4.5")
+    (7.0, 4.5)
+    """
+    allowed = "WIDTH,HEIGHT in inches, each in [1, 50]"
+    parts = text.replace("x", ",").split(",")
+    if len(parts) != 2:
+        raise ParameterError("--size", text, allowed)
+    w, h = (_number(x, "--size", allowed) for x in parts)
+    if not (1 <= w <= 50 and 1 <= h <= 50):
+        raise ParameterError("--size", text, allowed)
+    return (w, h)
+
+
+def _add_figure_options(q: argparse.ArgumentParser, default_size: str, panels: str) -> None:
+    """``--ylim``, ``--dpi``, ``--size``: the options every plot kind takes."""
+    q.add_argument(
+        "--ylim",
+        action="append",
+        default=None,
+        metavar="[PANEL:]LOW,HIGH",
+        help=f"y range of every panel, or of one ({panels}); repeat for several panels",
+    )
+    q.add_argument("--dpi", type=int, default=200, help="resolution of a PNG, in [20, 2400] (200)")
+    q.add_argument(
+        "--size", default=None, metavar="W,H", help=f"figure size in inches ({default_size})"
+    )
+
+
+def _figure_args(
+    args: argparse.Namespace, panels: str = "a"
+) -> tuple[tuple[float, float] | None, list]:
+    """(size, ylims) of `args`, checked before the work; `panels`: the figure's panel letters."""
+    if not 20 <= args.dpi <= 2400:
+        raise ParameterError("--dpi", args.dpi, "an integer in [20, 2400]")
+    size = parse_size(args.size) if args.size is not None else None
+    ylims = [parse_ylim(t) for t in args.ylim or ()]
+    for text, (panel, _, _) in zip(args.ylim or (), ylims, strict=True):
+        if panel is not None and panel not in panels:
+            raise ParameterError("--ylim", text, f"a panel among {', '.join(panels)}")
+    return size, ylims
+
+
+def _save(fig, args: argparse.Namespace, ylims: list) -> int:
+    from ..plots import apply_ylim, save_figure
+
+    apply_ylim(fig, ylims)
+    save_figure(fig, args.out, dpi=args.dpi)  # in the house style: TrueType fonts in PDF
+    return _wrote(args.out)
+
+
 def _add_planar(kinds: argparse._SubParsersAction) -> None:
     q = kinds.add_parser(
         "planar", help="b1, b2 of planar bodies, planar vs thick, method agreement"
@@ -50,17 +140,18 @@ def _add_planar(kinds: argparse._SubParsersAction) -> None:
     q.add_argument("--out", default="planar.png", help="file: .png, .pdf or .svg (planar.png)")
     q.add_argument("--points", type=int, default=400, help="points per curve (400)")
     q.add_argument("--dps", type=int, default=30, help="precision of the agreement panel (30)")
+    _add_figure_options(q, "7.2,5.6", "a, b, c, d")
     q.set_defaults(handler=_run_planar)
 
 
 def _run_planar(args: argparse.Namespace) -> int:
-    from ..plots import check_figure_path, planar_figure, save_figure
+    from ..plots import check_figure_path, planar_figure
 
     dps = check_dps(args.dps, "--dps")
     _check_points(args.points, 2, 100_000)
+    size, ylims = _figure_args(args, "abcd")
     check_figure_path(args.out)  # before the work, not after it
-    save_figure(planar_figure(points=args.points, digits_dps=dps), args.out)
-    return _wrote(args.out)
+    return _save(planar_figure(points=args.points, digits_dps=dps, size=size), args, ylims)
 
 
 def _add_table(kinds: argparse._SubParsersAction) -> None:
@@ -79,7 +170,16 @@ def _add_table(kinds: argparse._SubParsersAction) -> None:
     )
     q.add_argument("--dps", type=int, default=16, help="digits of the computed values (16)")
     q.add_argument("--y", choices=("b", "db_dtheta", "v0"), default="b", help="column (b)")
+    q.add_argument(
+        "--scale",
+        choices=SCALES,
+        default="auto",
+        help="auto (default): b1 as it is, b2 and states times sin^2(theta) (db/dtheta: "
+        "sin^3) on their own panel, finite at theta = 0; sin2: every curve so; symlog: a "
+        "symmetric-log axis; none: linear, as computed",
+    )
     q.add_argument("--out", default="table.png", help="file: .png, .pdf or .svg (table.png)")
+    _add_figure_options(q, "5,3.6; 8.4,3.6 with two panels", "a, b with two panels")
     add_units_options(q)
     # several disks or solutions: comma-separated lists (the readers of `table` take one)
     for action in q._actions:
@@ -92,11 +192,12 @@ def _add_table(kinds: argparse._SubParsersAction) -> None:
 
 
 def _run_table(args: argparse.Namespace) -> int:
-    from ..plots import check_figure_path, save_figure, table_figure
+    from ..plots import check_figure_path, table_figure
     from ..solving.front import solve
 
     dps = check_dps(args.dps, "--dps")
     units = units_from_args(args)
+    size, ylims = _figure_args(args, "ab")
     check_figure_path(args.out)
     presets = [d.strip() for d in args.disk.split(",")] if args.disk else [None]
     names = [s.strip() for s in args.solution.split(",")] if args.solution else [None]
@@ -118,34 +219,47 @@ def _run_table(args: argparse.Namespace) -> int:
             curves.append((label, table))
     states = not isinstance(curves[0][1].solution, str)
     unit = units.unit("rate").replace("sqrt(g/r)", "√(g/r)") if states else None
-    save_figure(table_figure(curves, y=args.y, unit=unit), args.out)
-    return _wrote(args.out)
+    fig = table_figure(curves, y=args.y, unit=unit, scale=args.scale, size=size)
+    return _save(fig, args, ylims)
 
 
 def _add_motion(kinds: argparse._SubParsersAction) -> None:
-    q = kinds.add_parser("motion", help="theta(t), dphi/dt, the contact path and N(t) of one state")
+    q = kinds.add_parser(
+        "motion",
+        help="theta(t), dphi/dt, dpsi/dt, the contact path and N(t) of one state",
+        description="The motion of one state: (a) the tilt theta(t) with its turning points, "
+        "(b) the precession rate dphi/dt, (c) the rolling rate dpsi/dt, (d) the path of the "
+        "contact point, (e) the normal force N(t); the nutation period and the range of theta "
+        "under the title. Dimensionless (r = g = M = 1) unless --g-over-r is given, or SI with "
+        "--radius and --g (times in s, rates in rad/s, lengths in m; N in newtons with --mass, "
+        "else in M g).",
+    )
     add_disk_options(q)
     add_state_options(q, required=False)
+    add_units_options(q)
     q.add_argument("--out", default="motion.png", help="file: .png, .pdf or .svg (motion.png)")
     q.add_argument("--periods", type=int, default=3, help="nutation periods shown (3)")
     q.add_argument("--points", type=int, default=600, help="points per curve (600)")
+    _add_figure_options(q, "8.4,7.2", "a: theta, b: dphi/dt, c: dpsi/dt, d: x2, e: N")
     q.set_defaults(handler=_run_motion)
 
 
 def _run_motion(args: argparse.Namespace) -> int:
-    from ..plots import check_figure_path, motion_figure, save_figure
+    from ..plots import check_figure_path, motion_figure
 
     _check_points(args.points, 2, 100_000)
     if not 1 <= args.periods <= 1000:
         raise ParameterError("--periods", args.periods, "an integer in [1, 1000]")
+    size, ylims = _figure_args(args, "abcde")
     args.dps = 16
-    mo = motion_from_args(args)
+    units = units_from_args(args)
+    mo = motion_from_args(args, units)  # in SI: g/r in s^-2, so times in s and rates in rad/s
 
     check_figure_path(args.out)
-    fig = motion_figure(mo, periods=args.periods, points=args.points)
-    save_figure(fig, args.out)  # in the house style: TrueType fonts in PDF
-    warn(mo)
-    return _wrote(args.out)
+    fig = motion_figure(mo, periods=args.periods, points=args.points, units=units, size=size)
+    code = _save(fig, args, ylims)
+    warn(mo, units)
+    return code
 
 
 def _add_steady(kinds: argparse._SubParsersAction) -> None:
@@ -156,18 +270,21 @@ def _add_steady(kinds: argparse._SubParsersAction) -> None:
     add_disk_options(q)
     q.add_argument("--out", default="steady.png", help="file: .png, .pdf or .svg (steady.png)")
     q.add_argument("--points", type=int, default=400, help="grid points per axis (400)")
+    _add_figure_options(q, "6.4,4.6", "a; the default b range is -3,3")
     q.set_defaults(handler=_run_steady)
 
 
 def _run_steady(args: argparse.Namespace) -> int:
-    from ..plots import check_figure_path, save_figure, steady_figure
+    from ..plots import check_figure_path, steady_figure
 
     _check_points(args.points, 20, 4000)
     disk = disk_from_args(args)
+    size, ylims = _figure_args(args, "a")
     check_figure_path(args.out)
-    fig = steady_figure(disk, points=args.points)
-    save_figure(fig, args.out)  # in the house style: TrueType fonts in PDF
-    return _wrote(args.out)
+    # the stability regions are sampled over the b range shown: --ylim sets it
+    b_max = max([3.0] + [max(abs(lo), abs(hi)) for _, lo, hi in ylims])
+    fig = steady_figure(disk, points=args.points, b_max=b_max, size=size)
+    return _save(fig, args, ylims)
 
 
 def _add_bifurcation(kinds: argparse._SubParsersAction) -> None:
@@ -185,17 +302,18 @@ def _add_bifurcation(kinds: argparse._SubParsersAction) -> None:
         "--out", default="bifurcation.png", help="file: .png, .pdf or .svg (bifurcation.png)"
     )
     q.add_argument("--points", type=int, default=40, help="steady motions per curve (40)")
+    _add_figure_options(q, "7.6,3.9", "a: q, b: E")
     q.set_defaults(handler=_run_bifurcation)
 
 
 def _run_bifurcation(args: argparse.Namespace) -> int:
-    from ..plots import bifurcation_figure, check_figure_path, save_figure
+    from ..plots import bifurcation_figure, check_figure_path
 
     _check_points(args.points, 2, 10_000)
     disk = disk_from_args(args)
+    size, ylims = _figure_args(args, "ab")
     check_figure_path(args.out)
-    save_figure(bifurcation_figure(disk, points=args.points), args.out)
-    return _wrote(args.out)
+    return _save(bifurcation_figure(disk, points=args.points, size=size), args, ylims)
 
 
 # `heundisk plot KIND`: each function adds one KIND to this list
