@@ -48,3 +48,121 @@ def test_plot_motion_takes_a_state_and_warns_when_it_lifts(tmp_path, capsys):
     )
     assert code == 0 and out.exists()
     assert "heundisk: warning: the normal force becomes negative" in capsys.readouterr().err
+
+
+def _panel(fig, letter):
+    (ax,) = (a for a in fig.axes if a.get_label() == f"({letter})")
+    return ax
+
+
+@pytest.fixture(scope="module")
+def toy_motion():
+    from heundisk import Disk
+    from heundisk.motion import Motion, MotionState
+
+    motion = Motion(Disk.euler_toy(), MotionState("1.0", 0, 1, -2))
+    motion.summary()  # the quadratures (a few seconds on a loaded machine), once for the module
+    return motion
+
+
+@pytest.mark.slow
+def test_the_rolling_rate_panel_is_the_derivative_of_psi(toy_motion):
+    # panel (c) against an independent route: the slope of ψ(t), which the figure does not draw
+    import numpy as np
+
+    from heundisk.plots import motion_figure
+
+    fig = motion_figure(toy_motion, periods=1, points=100)
+    t, psi_dot = (np.asarray(v, dtype=float) for v in _panel(fig, "c").get_lines()[0].get_data())
+    psi = np.array([float(x) for x in toy_motion.at([repr(float(x)) for x in t]).columns["psi"]])
+    slope = np.gradient(psi, t)
+    # central differences, h = T/99 ≈ 0.03: error h²/6 |d³ψ/dt³| with |d³ψ/dt³| ≲ 0.3 (4π/T)²
+    # ≈ 6 (ψ̇ swings by 0.55 at twice the nutation frequency): ≲ 1e-3; bound with a 4x margin
+    err = np.max(np.abs(slope[1:-1] - psi_dot[1:-1]))
+    assert err < 4e-3, err
+    assert "rolling rate" in _panel(fig, "c").get_ylabel()
+    assert "precession rate" in _panel(fig, "b").get_ylabel()
+
+
+def test_period_and_theta_range_are_written_on_the_figure(toy_motion):
+    from heundisk.plots import motion_figure
+
+    s = toy_motion.summary()
+    fig = motion_figure(toy_motion, periods=1, points=20)
+    title = fig.get_suptitle()
+    assert f"nutation period T = {float(s.period):.6g} √(r/g)" in title
+    assert f"θ in [{float(s.theta_min):.6g}, {float(s.theta_max):.6g}] rad" in title
+    ys = sorted(line.get_ydata()[0] for line in _panel(fig, "a").get_lines()[1:])
+    assert ys == [float(s.theta_min), float(s.theta_max)]  # the turning points drawn
+    # the fast sibling of the derivative test: (b) and (c) are the series' phi_dot, psi_dot
+    t, psi_dot = _panel(fig, "c").get_lines()[0].get_data()
+    cols = toy_motion.at([repr(float(x)) for x in t]).columns
+    assert list(psi_dot) == [float(x) for x in cols["psi_dot"]]
+    assert list(_panel(fig, "b").get_lines()[0].get_ydata()) == [float(x) for x in cols["phi_dot"]]
+
+
+@pytest.mark.slow
+def test_si_figure_is_the_dimensionless_one_times_its_units(toy_motion):
+    # factors written here by hand: t·√(r/g), rates·√(g/r), x·r, N·M g
+    import math
+
+    import numpy as np
+
+    from heundisk.motion import Motion, MotionState
+    from heundisk.plots import motion_figure
+    from heundisk.units import Units
+
+    r, g, M = 0.0381, 9.81, 0.4
+    w = math.sqrt(g / r)
+    st = toy_motion.state
+    si_state = MotionState(
+        st.theta0, repr(float(st.theta_dot0) * w), repr(float(st.b0) * w), repr(float(st.v0) * w)
+    )
+    from fractions import Fraction
+
+    si = Motion(toy_motion.disk, si_state, g_over_r=Fraction("9.81") / Fraction("0.0381"))
+    units = Units.si(radius="0.0381", g="9.81", mass="0.4")
+    a = motion_figure(toy_motion, periods=1, points=25)
+    b = motion_figure(si, periods=1, points=25, units=units)
+    scale = {"a": (1 / w, 1), "b": (1 / w, w), "c": (1 / w, w), "d": (r, r), "e": (1 / w, M * g)}
+    for letter, (fx, fy) in scale.items():
+        (x0, y0), (x1, y1) = (
+            (np.asarray(v, dtype=float) for v in _panel(f, letter).get_lines()[0].get_data())
+            for f in (a, b)
+        )
+        assert np.allclose(x1, x0 * fx, rtol=1e-9, atol=1e-12), letter
+        assert np.allclose(y1, y0 * fy, rtol=1e-9, atol=1e-12), letter
+    assert _panel(b, "e").get_ylabel() == "normal force N (N)"
+    assert _panel(b, "c").get_xlabel() == "time t (s)" and "(rad/s)" in _panel(b, "c").get_ylabel()
+    assert " s;" in b.get_suptitle()
+
+
+def test_si_axes_and_factors(toy_motion):
+    # the fast sibling of the SI figure test: the units and factors the figure applies
+    from fractions import Fraction
+
+    from heundisk.motion import Motion, MotionState
+    from heundisk.plots import _motion_units
+    from heundisk.units import Units
+
+    G = Fraction("9.81") / Fraction("0.0381")
+    si = Motion(toy_motion.disk, MotionState("1.0", 0, 16, -32), g_over_r=G)
+    for mass, force, newtons in (("0.4", "N", 0.4 * 9.81), (None, "M g", None)):
+        kinds, metres, n = _motion_units(si, Units.si(radius="0.0381", g="9.81", mass=mass))
+        assert kinds == {"time": "s", "rate": "rad/s", "length": "m", "force": force}
+        assert metres == 0.0381 and (n is None) == (newtons is None)
+        assert newtons is None or abs(n - newtons) < 1e-15
+    assert _motion_units(toy_motion, None) == (
+        {"time": "√(r/g)", "rate": "√(g/r)", "length": "r", "force": "M g"},
+        1.0,
+        1.0,
+    )
+
+
+def test_si_units_must_be_those_of_the_motion(toy_motion):
+    from heundisk.errors import ParameterError
+    from heundisk.plots import motion_figure
+    from heundisk.units import Units
+
+    with pytest.raises(ParameterError, match="units must satisfy the units of the motion"):
+        motion_figure(toy_motion, units=Units.si(radius="0.0381", g="9.81"), points=10)
