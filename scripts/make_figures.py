@@ -28,3 +28,7 @@ motion = [sys.executable, "-m", "heundisk", "plot", "motion", "--out", str(DOCS 
 subprocess.run([*motion, "--periods", "4"], check=True)
 heun = [sys.executable, str(Path(__file__).parent / "heun_figure.py"), str(DOCS)]
 subprocess.run(heun, check=True)  # docs/heun.png
+# the README's `plot table` example, as a PNG
+table = [sys.executable, "-m", "heundisk", "plot", "table", "--disk", "thin,hoop,euler-toy"]
+table += ["--solution", "regular,log", "--y", "v0", "--out", str(DOCS / "table.png")]
+subprocess.run(table, check=True)

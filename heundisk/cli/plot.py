@@ -295,7 +295,7 @@ def _add_bifurcation(kinds: argparse._SubParsersAction) -> None:
         "integrals (p, q) and (p, E) (b = p b1 + q b2, E the energy): circles at five tilts, "
         "straight rolling and the spinning family at the straight-rolling tilt; solid where "
         "stable (omega2 > 0: Lyapunov stable), dashed/dotted where not; the rest state and the "
-        "critical spin marked. The data: `heundisk steady --bifurcation`.",
+        "critical rolling rate marked. The data: `heundisk steady --bifurcation`.",
     )
     add_disk_options(q)
     q.add_argument(
@@ -328,7 +328,9 @@ PLOT_KINDS: list[Callable[[argparse._SubParsersAction], None]] = [
 
 def add(sub: argparse._SubParsersAction) -> None:
     """Register ``heundisk plot`` and its kinds on the subcommands `sub`."""
-    p = sub.add_parser("plot", help="figures: the planar limit delta = 0")
+    p = sub.add_parser(
+        "plot", help="figures: planar limit, table columns, motion, steady rolling, bifurcation"
+    )
     kinds = p.add_subparsers(dest="kind", metavar="KIND", parser_class=Parser, required=True)
     for add_kind in PLOT_KINDS:
         add_kind(kinds)
