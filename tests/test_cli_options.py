@@ -210,7 +210,9 @@ def test_a_negative_number_is_a_value_on_every_option_of_every_command(value):
         spaced = vars(top.parse_args([*path, opt, value, *rest]))
         glued = vars(top.parse_args([*path, f"{opt}={value}", *rest]))
         assert spaced == glued, (path, opt, value)
-        assert spaced[action.dest] == value, (path, opt, value)
+        # a repeatable option (--ylim) keeps its values in a list
+        want = [value] if isinstance(action, argparse._AppendAction) else value
+        assert spaced[action.dest] == want, (path, opt, value)
         tested.add((" ".join(path), opt))
     # the walk reaches every command with a signed number (today's and, by construction, later)
     signed = {
