@@ -846,13 +846,16 @@ def _motion_facts(s, time_unit: str) -> str:
     parts = []
     if s.period is not None:
         parts.append(f"nutation period T = {num(s.period)} {time_unit}")
+    # the range the state sweeps: an open end is the upright (reaches_upright) or 0 (falls_flat)
+    low = s.theta_min if s.theta_min is not None else 0.0 if s.kind == "falls_flat" else None
+    high = s.theta_max if s.theta_max is not None else None
+    if high is None and s.kind == "reaches_upright":
+        high = math.pi / 2
     if s.kind == "steady" and s.theta_min is not None:
         parts.append(f"θ ≡ {num(s.theta_min)} rad ({deg(s.theta_min)})")
-    elif s.theta_min is not None and s.theta_max is not None:
-        parts.append(
-            f"θ in [{num(s.theta_min)}, {num(s.theta_max)}] rad "
-            f"({deg(s.theta_min)} to {deg(s.theta_max)})"
-        )
+    elif low is not None and high is not None:
+        shown = "π/2" if s.theta_max is None and s.kind == "reaches_upright" else num(high)
+        parts.append(f"θ in [{num(low)}, {shown}] rad ({deg(low)} to {deg(high)})")
     if s.time_to_end is not None:
         parts.append(f"{s.kind.replace('_', ' ')} at t = {num(s.time_to_end)} {time_unit}")
     return "; ".join(parts) or s.kind

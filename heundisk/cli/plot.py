@@ -282,7 +282,7 @@ def _run_steady(args: argparse.Namespace) -> int:
     size, ylims = _figure_args(args, "a")
     check_figure_path(args.out)
     # the stability regions are sampled over the b range shown: --ylim sets it
-    b_max = max([3.0] + [max(abs(lo), abs(hi)) for _, lo, hi in ylims])
+    b_max = max((max(abs(lo), abs(hi)) for _, lo, hi in ylims), default=3.0)
     fig = steady_figure(disk, points=args.points, b_max=b_max, size=size)
     return _save(fig, args, ylims)
 
