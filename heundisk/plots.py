@@ -747,7 +747,8 @@ def motion_figure(
     >>> fig = motion_figure(Motion(Disk.euler_toy(), MotionState("1.0", 0, 1, -2)), points=50)
     >>> sorted(ax.get_label() for ax in fig.axes)
     ['(a)', '(b)', '(c)', '(d)', '(e)']
-    >>> fig.axes[2].get_ylabel().startswith("rolling rate")
+    >>> panels = {ax.get_label(): ax for ax in fig.axes}
+    >>> panels["(c)"].get_ylabel().startswith("rolling rate")
     True
     """
     kinds, metres, newtons = _motion_units(motion, units)
