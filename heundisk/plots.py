@@ -685,16 +685,32 @@ def _pretty(unit: str) -> str:
     return unit.replace("sqrt(g/r)", "√(g/r)").replace("sqrt(r/g)", "√(r/g)").replace("^2", "²")
 
 
+def _units_key(units) -> tuple:
+    return (units.is_si, units.radius, units.g, units.mass)
+
+
 def _motion_units(motion, units) -> tuple[dict[str, str], float, float | None]:
     """(axis units by kind, metres per r, newtons per M g or None) of a figure of `motion`.
 
-    In SI the motion was built with g/r in s⁻² (:func:`heundisk.cli.options.g_over_r_from_args`):
-    its times are then in s and its rates in rad/s already; lengths and forces need a factor.
+    A Motion that carries its own ``units`` gives every output in them (only the labels are
+    needed). Otherwise, in SI, the motion was built with g/r in s⁻²
+    (:func:`heundisk.cli.options.g_over_r_from_args`): its times are then in s and its rates in
+    rad/s already; lengths and forces need a factor.
     """
     from fractions import Fraction
 
     from .errors import ParameterError
 
+    own = getattr(motion, "units", None)
+    if own is not None:
+        # a Motion built with units= gives every output in them already: labels only
+        if units is not None and _units_key(units) != _units_key(own):
+            raise ParameterError("units", repr(units), f"the units of the motion, {own!r}")
+        if not own.is_si:
+            return {"time": "√(r/g)", "rate": "√(g/r)", "length": "r", "force": "M g"}, 1.0, 1.0
+        kinds = {k: _pretty(own.unit(k)) for k in ("time", "rate", "length")}
+        kinds["force"] = "N" if own.mass is not None else "M g"
+        return kinds, 1.0, 1.0
     if units is None or not units.is_si:
         kinds = {"time": "√(r/g)", "rate": "√(g/r)", "length": "r", "force": "M g"}
         return kinds, 1.0, 1.0

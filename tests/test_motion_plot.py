@@ -50,6 +50,30 @@ def test_plot_motion_takes_a_state_and_warns_when_it_lifts(tmp_path, capsys):
     assert "heundisk: warning: the normal force becomes negative" in capsys.readouterr().err
 
 
+def _state(theta0, theta_dot0, b0, v0):
+    """The initial state of a motion, in the API of the day (InitialState with theta_dot0=, or
+    the former MotionState(θ0, θ̇0, b0, v0))."""
+    from heundisk import InitialState
+
+    try:
+        return InitialState(theta0, b0, v0, theta_dot0=theta_dot0)
+    except TypeError:
+        from heundisk.motion import MotionState
+
+        return MotionState(theta0, theta_dot0, b0, v0)
+
+
+def _si_motion(disk, state, units):
+    """The Motion of `state` given in SI: ``units=`` where Motion takes it, else g/r in s^-2."""
+    import inspect
+
+    from heundisk.motion import Motion
+
+    if "units" in inspect.signature(Motion).parameters:
+        return Motion(disk, state, units=units)
+    return Motion(disk, state, g_over_r=units.g / units.radius)
+
+
 def _panel(fig, letter):
     (ax,) = (a for a in fig.axes if a.get_label() == f"({letter})")
     return ax
@@ -58,9 +82,9 @@ def _panel(fig, letter):
 @pytest.fixture(scope="module")
 def toy_motion():
     from heundisk import Disk
-    from heundisk.motion import Motion, MotionState
+    from heundisk.motion import Motion
 
-    motion = Motion(Disk.euler_toy(), MotionState("1.0", 0, 1, -2))
+    motion = Motion(Disk.euler_toy(), _state("1.0", 0, 1, -2))
     motion.summary()  # the quadratures (a few seconds on a loaded machine), once for the module
     return motion
 
@@ -108,20 +132,17 @@ def test_si_figure_is_the_dimensionless_one_times_its_units(toy_motion):
 
     import numpy as np
 
-    from heundisk.motion import Motion, MotionState
     from heundisk.plots import motion_figure
     from heundisk.units import Units
 
     r, g, M = 0.0381, 9.81, 0.4
     w = math.sqrt(g / r)
     st = toy_motion.state
-    si_state = MotionState(
+    si_state = _state(
         st.theta0, repr(float(st.theta_dot0) * w), repr(float(st.b0) * w), repr(float(st.v0) * w)
     )
-    from fractions import Fraction
-
-    si = Motion(toy_motion.disk, si_state, g_over_r=Fraction("9.81") / Fraction("0.0381"))
     units = Units.si(radius="0.0381", g="9.81", mass="0.4")
+    si = _si_motion(toy_motion.disk, si_state, units)
     a = motion_figure(toy_motion, periods=1, points=25)
     b = motion_figure(si, periods=1, points=25, units=units)
     scale = {"a": (1 / w, 1), "b": (1 / w, w), "c": (1 / w, w), "d": (r, r), "e": (1 / w, M * g)}
@@ -137,26 +158,22 @@ def test_si_figure_is_the_dimensionless_one_times_its_units(toy_motion):
     assert " s;" in b.get_suptitle()
 
 
-def test_si_axes_and_factors(toy_motion):
-    # the fast sibling of the SI figure test: the units and factors the figure applies
-    from fractions import Fraction
-
-    from heundisk.motion import Motion, MotionState
+def test_si_axes(toy_motion):
+    # the fast sibling of the SI figure test: the units on the axes (the factors: the slow test)
     from heundisk.plots import _motion_units
     from heundisk.units import Units
 
-    G = Fraction("9.81") / Fraction("0.0381")
-    si = Motion(toy_motion.disk, MotionState("1.0", 0, 16, -32), g_over_r=G)
-    for mass, force, newtons in (("0.4", "N", 0.4 * 9.81), (None, "M g", None)):
-        kinds, metres, n = _motion_units(si, Units.si(radius="0.0381", g="9.81", mass=mass))
+    for mass, force in (("0.4", "N"), (None, "M g")):
+        units = Units.si(radius="0.0381", g="9.81", mass=mass)
+        si = _si_motion(toy_motion.disk, _state("1.0", 0, 16, -32), units)
+        kinds = _motion_units(si, units)[0]
         assert kinds == {"time": "s", "rate": "rad/s", "length": "m", "force": force}
-        assert metres == 0.0381 and (n is None) == (newtons is None)
-        assert newtons is None or abs(n - newtons) < 1e-15
-    assert _motion_units(toy_motion, None) == (
-        {"time": "√(r/g)", "rate": "√(g/r)", "length": "r", "force": "M g"},
-        1.0,
-        1.0,
-    )
+    assert _motion_units(toy_motion, None)[0] == {
+        "time": "√(r/g)",
+        "rate": "√(g/r)",
+        "length": "r",
+        "force": "M g",
+    }
 
 
 def test_si_units_must_be_those_of_the_motion(toy_motion):
