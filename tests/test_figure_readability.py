@@ -100,7 +100,7 @@ def _png_size(path):
 
 def test_size_dpi_and_ylim_of_plot_table(tmp_path, capsys):
     out = tmp_path / "t.png"
-    args = ["plot", "table", "--disk", "thin", "--theta", "0.3:pi/2:5", "--out", str(out)]
+    args = ["plot", "table", "--disk", "thin", "--theta", "0.3,1", "--out", str(out)]
     assert main([*args, "--size", "4,3", "--dpi", "50", "--ylim", "-1,7"]) == 0
     assert _png_size(out) == (200, 150)
     t = solve(Disk.thin(), ["0.3", "1"], dps=16)
