@@ -51,7 +51,7 @@ def results(motion):
 
 KINDS = ["table", "float64", "series", "summary", "steady", "motion"]
 ROWS = {"table": 3, "float64": 4, "series": 3, "summary": 1, "steady": 2, "motion": 1}
-NCOLS = {"table": 4, "float64": 4, "series": 10, "summary": 24, "steady": 7, "motion": 7}
+NCOLS = {"table": 4, "float64": 4, "series": 10, "summary": 24, "steady": 8, "motion": 8}
 
 
 @pytest.mark.parametrize("kind", KINDS)

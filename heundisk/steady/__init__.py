@@ -372,11 +372,11 @@ class SteadyMotions(Rows, Sequence[SteadyMotion]):
     (2, ['0.047462179', '15.210597'], True)
     >>> ms  # doctest: +NORMALIZE_WHITESPACE
     SteadyMotions(disk='euler-toy', dps=8, 2 rows)
-      theta  b            v0    omega2      stable  contact_radius  cm_radius
-      1.2    0.047462179  -3.0  19.562128  True    63.208223       63.001205
-      1.2    15.210597    -3.0  223.35666  True    0.19723091      0.0097869954
+      theta  b            v0    omega2     stable  contact_radius  cm_radius     spin
+      1.2    0.047462179  -3.0  19.562128  True    63.208223       63.001205     -2.9828017
+      1.2    15.210597    -3.0  223.35666  True    0.19723091      0.0097869954  2.5116779
     >>> ms.to_numpy().shape, list(ms.to_pandas()["stable"])
-    ((2, 7), [True, True])
+    ((2, 8), [True, True])
     """
 
     _decimal_floats = True  # as SteadyMotion
@@ -445,9 +445,7 @@ def _motions(rows: list[dict[str, mpmath.mpf]], G: Fraction, dps: int) -> list[S
     with mpmath.workdps(dps):
         g = mpf_from_fraction(G)
     out = [
-        SteadyMotion(
-            r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], r["spin"], g, dps
-        )
+        SteadyMotion(r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], r["spin"], g, dps)
         for r in rows
     ]
     return sorted(out, key=lambda m: (m.b, m.v0))
