@@ -1,8 +1,15 @@
 r"""Steady motions of the Euler's disk: θ̇ ≡ 0, with θ, b = φ̇ and v0 = ψ̇ constant.
 
+Names: b = φ̇ is the precession rate; v0 = ψ̇ is the *rolling rate* (the contact point runs
+along the rim, and over the plane, at the speed r|ψ̇|); the *spin* of the disk about its axis is
+the body angular velocity's axial component Ω3 = ψ̇ + φ̇ cos θ (:attr:`SteadyMotion.spin`,
+from :func:`heundisk.equations.kinematics.body_angular_velocity`), which can have the sign
+opposite to ψ̇. The functions keep their names (``from_v0``, ``critical_spin``): a "spin" in a
+function name is the rolling rate ψ̇.
+
 The closed forms come from the sympy derivation in :mod:`heundisk.equations.steady` (steady
 condition :math:`A b^2 + B b v_0 + C g/r = 0`, nutation ω², stability polynomial, critical
-spin), generated into :mod:`heundisk.steady._closed_forms`; nothing here imports sympy.
+rolling rate), generated into :mod:`heundisk.steady._closed_forms`; nothing here imports sympy.
 
 Units: lengths in the rim radius r, rates in √(g/r) by default; with ``g_over_r`` = G the rates
 are in the units in which g/r = G (e.g. rad/s with G in s⁻²), lengths still in r.
@@ -25,7 +32,7 @@ r|v0| on a circle of radius :math:`r|v_0/b|`, the centre of mass on a concentric
 
 Examples
 --------
-The uniform thin disk rolling upright is stable above the critical spin √(g/(3r)):
+The uniform thin disk rolling upright is stable above the critical rolling rate √(g/(3r)):
 
 >>> from heundisk import Disk
 >>> vc = critical_spin(Disk.thin(), dps=30)
@@ -93,12 +100,20 @@ class SteadyMotion(Record):
     Attributes
     ----------
     theta, b, v0 : mpmath.mpf
-        Tilt of the axis from the vertical, precession rate φ̇, spin ψ̇.
+        Tilt of the axis from the vertical, precession rate φ̇, rolling rate ψ̇ (the contact
+        point's speed is r|ψ̇|).
     omega2 : mpmath.mpf
         ω² of the small nutation along the invariant curve (rates², same units as b²).
     contact_radius, cm_radius : mpmath.mpf
         Radii of the circles of the contact point and of the centre of mass (units of r);
         ``inf`` for straight rolling (b = 0).
+    spin : mpmath.mpf
+        The spin about the axis, Ω3 = ψ̇ + φ̇ cos θ (the third component of the body angular
+        velocity; a rate, in the units of b), evaluated in the same balls as the other numbers:
+        every digit proven; a spin that cancels to below 10^-(dps+10) times the larger of |b|,
+        |v0| is given as 0 (a planar disk with its centre of mass at rest has Ω3 = 0). Its sign
+        can be opposite to ψ̇'s: the Euler's Disk toy at θ = 1.2 with ψ̇ = −3 has, on its
+        second circle (b = 15.21), Ω3 = +2.51.
     g_over_r : mpmath.mpf
         The gravity G = g/r the rates refer to.
     dps : int
@@ -110,9 +125,10 @@ class SteadyMotion(Record):
     >>> m = from_b(Disk.euler_toy(), "1.2", "0.8", dps=12)
     >>> m  # doctest: +NORMALIZE_WHITESPACE
     SteadyMotion(theta=1.2, b=0.8, v0=-0.334723451773, omega2=0.0021886608723,
-                 contact_radius=0.418404314716, cm_radius=0.2113864079, g_over_r=1.0, dps=12)
+                 contact_radius=0.418404314716, cm_radius=0.2113864079, spin=-0.0448372481912,
+                 g_over_r=1.0, dps=12)
     >>> m.to_numpy().shape, bool(m.to_pandas()["stable"][0]), m.to_numpy()[0, 0]
-    ((1, 7), True, np.float64(1.2))
+    ((1, 8), True, np.float64(1.2))
     """
 
     theta: mpmath.mpf
@@ -121,6 +137,7 @@ class SteadyMotion(Record):
     omega2: mpmath.mpf
     contact_radius: mpmath.mpf
     cm_radius: mpmath.mpf
+    spin: mpmath.mpf
     g_over_r: mpmath.mpf
     dps: int
 
@@ -154,15 +171,17 @@ class SteadyMotion(Record):
         return {"dps": self.dps, "guarantee": "proven", "units": units}
 
     def cells(self) -> list[str]:
-        """The CLI row ``theta,b,v0,omega2,stable,contact_radius,cm_radius`` as strings."""
+        """The CLI row ``theta,b,v0,omega2,stable,contact_radius,cm_radius,spin`` as strings."""
         n = self.dps
         nums = (self.theta, self.b, self.v0, self.omega2)
         out = [mpmath.nstr(x, n) for x in nums] + ["true" if self.stable else "false"]
         out += [_fmt(x, n) for x in (self.contact_radius, self.cm_radius)]
+        out.append(mpmath.nstr(self.spin, n))
         return out
 
 
-COLUMNS = ["theta", "b", "v0", "omega2", "stable", "contact_radius", "cm_radius"]
+# spin (Ω3) was added last: the columns before it and their order are the contract
+COLUMNS = ["theta", "b", "v0", "omega2", "stable", "contact_radius", "cm_radius", "spin"]
 """The columns of :meth:`SteadyMotion.cells` (a contract of ``heundisk steady``)."""
 
 
@@ -188,7 +207,7 @@ class _Context:
     """The disk, gravity and tilt as balls at one working precision."""
 
     def __init__(self, disk: Disk, G: Fraction, theta: object, work: int):
-        self.disk = disk
+        self.disk, self.work = disk, work
         self.a, self.bt, self.e = (arb_from_fraction(q) for q in (disk.alpha, disk.beta, disk.e))
         self.G = arb_from_fraction(G)
         if theta is _STRAIGHT:
@@ -208,7 +227,14 @@ class _Context:
             rc = abs(v0 / b)
             speed2 = F.centre_of_mass_speed_squared_arb(self.theta, b, v0, self.a, self.bt, self.e)
             rm = _sqrt_nonneg(speed2) / abs(b)
-        return {"theta": self.theta, "b": b, "v0": v0, "omega2": w2, "rc": rc, "rm": rm}
+        # the body angular velocity's axial component (equations.kinematics): Ω3 = ψ̇ + φ̇ cos θ
+        spin = v0 + b * self.theta.cos()
+        if spin.contains(0) and spin.rad() <= _ten(5 - self.work) * max(abs(b), abs(v0)).upper():
+            # an Ω3 that cancels (a planar disk with its centre of mass at rest, the upright
+            # with v0 = 0) never certifies relatively: shown as 0, |Ω3| <= 10^-(dps+10)·rates
+            spin = flint.arb(0)
+        out = {"theta": self.theta, "b": b, "v0": v0, "omega2": w2, "rc": rc, "rm": rm}
+        return {**out, "spin": spin}
 
 
 _STRAIGHT = object()
@@ -346,11 +372,11 @@ class SteadyMotions(Rows, Sequence[SteadyMotion]):
     (2, ['0.047462179', '15.210597'], True)
     >>> ms  # doctest: +NORMALIZE_WHITESPACE
     SteadyMotions(disk='euler-toy', dps=8, 2 rows)
-      theta  b            v0    omega2      stable  contact_radius  cm_radius
-      1.2    0.047462179  -3.0  19.562128  True    63.208223       63.001205
-      1.2    15.210597    -3.0  223.35666  True    0.19723091      0.0097869954
+      theta  b            v0    omega2     stable  contact_radius  cm_radius     spin
+      1.2    0.047462179  -3.0  19.562128  True    63.208223       63.001205     -2.9828017
+      1.2    15.210597    -3.0  223.35666  True    0.19723091      0.0097869954  2.5116779
     >>> ms.to_numpy().shape, list(ms.to_pandas()["stable"])
-    ((2, 7), [True, True])
+    ((2, 8), [True, True])
     """
 
     _decimal_floats = True  # as SteadyMotion
@@ -419,7 +445,7 @@ def _motions(rows: list[dict[str, mpmath.mpf]], G: Fraction, dps: int) -> list[S
     with mpmath.workdps(dps):
         g = mpf_from_fraction(G)
     out = [
-        SteadyMotion(r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], g, dps)
+        SteadyMotion(r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], r["spin"], g, dps)
         for r in rows
     ]
     return sorted(out, key=lambda m: (m.b, m.v0))
@@ -493,7 +519,7 @@ def from_b(
 def from_v0(
     disk: Disk, theta: object, v0: object, *, g_over_r: object = 1, dps: int = 30
 ) -> SteadyMotions:
-    r"""Every steady motion at tilt θ with spin v0: the roots b of :math:`A b^2 + B v_0 b + C G`.
+    r"""Every steady motion at tilt θ with rolling rate v0 = ψ̇: the roots b of A b² + B v0 b + C G.
 
     Zero, one or two circles; at the straight-rolling tilt (C = 0) one root is b = 0.
 
@@ -628,7 +654,7 @@ def straight_rolling_tilt(disk: Disk, *, dps: int = 30) -> mpmath.mpf:
 def straight_rolling(
     disk: Disk, v0: object, *, g_over_r: object = 1, dps: int = 30
 ) -> SteadyMotion:
-    """The straight rolling (b = 0) with spin v0 at the tilt of :func:`straight_rolling_tilt`.
+    """Straight rolling (b = 0) at rolling rate v0, at the tilt of :func:`straight_rolling_tilt`.
 
     Examples
     --------
@@ -648,7 +674,11 @@ def straight_rolling(
 
 
 def critical_spin(disk: Disk, *, g_over_r: object = 1, dps: int = 30) -> mpmath.mpf:
-    r"""The spin above which straight rolling is stable, :math:`\dot\psi_c > 0`.
+    r"""The rolling rate above which straight rolling is stable, :math:`\dot\psi_c > 0`.
+
+    The name keeps the historical "spin": the quantity is the rolling rate ψ̇ = v0 (the contact
+    point's speed is r ψ̇_c); on straight rolling (b = 0) it equals the spin about the axis,
+    Ω3 = ψ̇ + φ̇ cos θ.
 
     The closed form (:func:`heundisk.equations.steady.critical_spin_squared`):
 
@@ -718,7 +748,7 @@ def stability_boundary(
     ω² on the steady manifold has the sign of :math:`p_2 b^4 + p_1 G b^2 + p_0 G^2`
     (:func:`heundisk.equations.steady.stability_polynomial`); its positive roots in b² give the
     boundary. ω² is even in b, so -b is on the boundary too. At the straight-rolling tilt the
-    list starts with b = 0: the boundary meets the θ axis there (the critical spin).
+    list starts with b = 0: the boundary meets the θ axis there (the critical rolling rate).
 
     Examples
     --------
