@@ -336,9 +336,10 @@ class Disk:
     def euler_toy(cls) -> Disk:
         """The commercial Euler's Disk toy: a steel cylinder 3 in across and 1/2 in thick.
 
-        The toy (J. Bendik's "Euler's Disk", the one in Moffatt, Nature 408 (2000) 540) is a
-        homogeneous steel disk, 75 mm (3 in) in diameter and about 13 mm (1/2 in) thick, rolling on
-        its bevelled rim; modelled here as a uniform solid cylinder of r = 3/2 in, h = 1/2 in,
+        The toy (J. Bendik's "Euler's Disk", the one in H. K. Moffatt, "Euler's disk and its
+        finite-time singularity", Nature 404 (2000) 833–834) is a homogeneous steel disk, 75 mm
+        (3 in) in diameter and about 13 mm (1/2 in) thick, rolling on its bevelled rim; modelled
+        here as a uniform solid cylinder of r = 3/2 in, h = 1/2 in,
         so e = 1/3, α = 1/4 + 1/108 = 7/27, β = 1/2 (steel's density drops out).
         Its γ = 94/29, δ = 6/29.
 
