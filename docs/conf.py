@@ -23,7 +23,9 @@ myst_heading_anchors = 3
 # results) that are files, not pages
 suppress_warnings = ["myst.header", "myst.xref_missing"]
 
-autodoc_default_options = {"members": True, "member-order": "bysource"}
+# no default "members": Sphinx 9 replaces an explicit `:members: a, b` list by a default True,
+# and api.rst lists each entry (tests/test_api_page.py reads those lists)
+autodoc_default_options = {"member-order": "bysource"}
 autodoc_typehints = "none"  # numpydoc's Parameters sections carry the types
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
@@ -35,6 +37,8 @@ html_last_updated_fmt = None
 
 
 _BARS = re.compile(r"(?<![\\`])\|(?=[^|`\n]+\|)([^|`\n]+)\|")
+_LITERAL = re.compile(r"(:math:`[^`]*`|``[^`]*``|`[^`]*`)")  # spans the bars stay in
+_TABLE = re.compile(r"^\s*(\|.*\||[+][-=+]+)\s*$")  # a grid or line-block table row
 
 
 def _escape_absolute_values(app, what, name, obj, options, lines):
@@ -47,9 +51,12 @@ def _escape_absolute_values(app, what, name, obj, options, lines):
             continue
         if in_math and stripped and not line.startswith((" ", "\t")):
             in_math = False
-        if in_math or ":math:" in line or stripped.startswith(("|", "+")):
+        if in_math or _TABLE.match(line):
             continue
-        lines[i] = _BARS.sub(lambda m: "\\|" + m.group(1) + "\\|", line)
+        parts = _LITERAL.split(line)  # odd indices: literal or math spans, left alone
+        for k in range(0, len(parts), 2):
+            parts[k] = _BARS.sub(lambda m: "\\|" + m.group(1) + "\\|", parts[k])
+        lines[i] = "".join(parts)
 
 
 def setup(app):

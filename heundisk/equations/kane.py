@@ -3,8 +3,8 @@ r"""Independent cross-check at e = 0: the rolling disc by Kane's method (sympy.p
 The model is set up from scratch in the usual textbook coordinates (yaw q1, lean q2 from the
 vertical, spin q3; generalized speeds = body-frame components of ω in the lean frame), with the
 no-slip condition imposed by giving the contact point zero velocity; it shares nothing with
-:mod:`.lagrangian` or :mod:`.motion` except the symbols of the inertia constants. Its
-accelerations are then mapped to the paper's coordinates by
+:mod:`.lagrangian` or :mod:`~heundisk.equations.motion` except the symbols of the inertia
+constants. Its accelerations are then mapped to the paper's coordinates by
 
 .. math::
 
