@@ -277,12 +277,13 @@ def rows(quick: bool) -> list[tuple[str, str, str, str, str]]:
     return out
 
 
-README = os.path.join(HERE, os.pardir, "README.md")
+# the Speed page (it was the README's Speed section; the flag keeps its name for `make bench`)
+README = os.path.join(HERE, os.pardir, "docs", "speed.md")
 START, END = "<!-- bench_issue13: start -->", "<!-- bench_issue13: end -->"
 
 
 def write_readme(header: str, table: list[str]) -> None:
-    """Put this run's table between the markers of README.md's Speed section."""
+    """Put this run's table between the markers of docs/speed.md."""
     with open(README, encoding="utf-8") as f:
         text = f.read()
     i, j = text.index(START), text.index(END)
@@ -295,7 +296,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="skip the 3000 and 10000 digit points")
     ap.add_argument(
-        "--readme", action="store_true", help="write the table into README.md's Speed section"
+        "--readme", action="store_true", help="write the table into docs/speed.md (the Speed page)"
     )
     args = ap.parse_args()
     import flint

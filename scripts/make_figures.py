@@ -1,4 +1,4 @@
-"""Regenerate the figures the README shows (docs/*.png): `make figures`."""
+"""Regenerate the figures the README and the docs pages show (docs/*.png): `make figures`."""
 
 import subprocess
 import sys

@@ -1,5 +1,5 @@
-"""Rewrite the outputs of the README's console examples from real runs (tests/test_readme.py
-checks that they match)."""
+"""Rewrite the outputs of the console examples of the README and the guide pages from real runs
+(tests/test_readme.py checks that they match; its PAGES are the pages rewritten here)."""
 
 import re
 import shlex
@@ -8,8 +8,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-path = ROOT / "README.md"
-text = path.read_text()
+PAGES = ("README.md", "docs/cli.md", "docs/motions.md")  # = tests/test_readme.py's PAGES
 
 
 def run(command: str) -> str:
@@ -32,4 +31,6 @@ def block(match: re.Match) -> str:
     return rewrite(match) if "$ heundisk" in match.group(1) else match.group(0)
 
 
-path.write_text(re.sub(r"```console\n(.*?)```", block, text, flags=re.S))
+for page in PAGES:
+    path = ROOT / page
+    path.write_text(re.sub(r"```console\n(.*?)```", block, path.read_text(), flags=re.S))

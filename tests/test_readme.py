@@ -1,6 +1,7 @@
-"""Every command the README shows is run here, and its output compared with the README's.
+"""Every command the README and the guide pages show is run here, and its output compared.
 
-Console blocks list commands after ``$ ``, each followed by its exact output. The quickstart's
+Console blocks list commands after ``$ ``, each followed by its exact output. The README's
+reference sections live in ``docs/`` (:data:`PAGES`); their commands are checked the same way. The quickstart's
 ``make demo`` / ``make test`` are what CI runs (``.ci/run``); here the demo's recipe is checked to
 be the table the README shows.
 """
@@ -15,11 +16,13 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 README = (ROOT / "README.md").read_text()
+#: The pages whose console examples are run (the README and the guide pages of docs/).
+PAGES = ("README.md", "docs/cli.md", "docs/motions.md")
 
 
-def console_examples():
+def console_examples(text: str):
     examples = []
-    for block in re.findall(r"```console\n(.*?)```", README, flags=re.S):
+    for block in re.findall(r"```console\n(.*?)```", text, flags=re.S):
         current = None
         for line in block.splitlines():
             if line.startswith("$ "):
@@ -30,11 +33,23 @@ def console_examples():
     return [(cmd, "\n".join(out)) for cmd, out in examples]
 
 
-EXAMPLES = console_examples()
+README_EXAMPLES = console_examples(README)
+EXAMPLES = [ex for page in PAGES for ex in console_examples((ROOT / page).read_text())]
 
 
 def test_readme_has_examples():
-    assert len(EXAMPLES) >= 4
+    assert len(README_EXAMPLES) >= 2
+    assert len(EXAMPLES) >= 10
+
+
+def test_every_page_with_console_examples_is_checked():
+    # a guide page with a `$ heundisk` example that PAGES forgot would go unchecked
+    shown = {
+        str(p.relative_to(ROOT))
+        for p in [ROOT / "README.md", *(ROOT / "docs").glob("*.md")]
+        if "```console\n$ heundisk" in p.read_text()
+    }
+    assert shown == set(PAGES)
 
 
 @pytest.mark.parametrize(("command", "expected"), EXAMPLES, ids=[c for c, _ in EXAMPLES])
@@ -51,4 +66,4 @@ def test_readme_command_prints_what_the_readme_says(command, expected):
 def test_make_demo_runs_the_table_the_readme_shows():
     makefile = (ROOT / "Makefile").read_text()
     recipe = re.search(r"^demo:.*\n\t\$\(BIN\)/(heundisk .*)$", makefile, flags=re.M).group(1)
-    assert any(cmd == recipe for cmd, _ in EXAMPLES)
+    assert any(cmd == recipe for cmd, _ in README_EXAMPLES)
