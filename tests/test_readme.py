@@ -1,9 +1,9 @@
 """Every command the README and the guide pages show is run here, and its output compared.
 
 Console blocks list commands after ``$ ``, each followed by its exact output. The README's
-reference sections live in ``docs/`` (:data:`PAGES`); their commands are checked the same way. The quickstart's
-``make demo`` / ``make test`` are what CI runs (``.ci/run``); here the demo's recipe is checked to
-be the table the README shows.
+reference sections live in ``docs/`` (:data:`PAGES`); their commands are checked the same way.
+The quickstart's ``make demo`` / ``make test`` are what CI runs (``.ci/run``); here the demo's
+recipe is checked to be the table the README shows.
 """
 
 import re
