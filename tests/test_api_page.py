@@ -145,13 +145,27 @@ def problems(text: str) -> list[str]:
         if id(cls) not in ids:
             found.append(f"result type not listed: {dotted}")
             continue
-        entries = [n for n, o in objects.items() if o is cls]
-        for attr, value in vars(cls).items():
-            if attr.startswith("_") or not (inspect.isfunction(value) or _is_descriptor(value)):
-                continue
+        for attr, owner in _public_methods(cls):
+            # an inherited method (the result protocol's to_numpy) is listed where it is defined
+            entries = [n for n, o in objects.items() if o is owner]
             if not any(f"{e}.{attr}" in names for e in entries):
                 found.append(f"member of a result type not listed: {dotted}.{attr}")
     return found
+
+
+def _public_methods(cls: type) -> list[tuple[str, type]]:
+    """(name, defining class) of the public methods and properties of `cls` from heundisk."""
+    out = []
+    for attr in dir(cls):
+        if attr.startswith("_"):
+            continue
+        owner = next(k for k in cls.__mro__ if attr in vars(k))
+        value = vars(owner)[attr]
+        if owner.__module__.startswith("heundisk") and (
+            inspect.isfunction(value) or _is_descriptor(value)
+        ):
+            out.append((attr, owner))
+    return out
 
 
 def _is_descriptor(value: object) -> bool:
