@@ -29,6 +29,7 @@ PUBLIC_MODULES = (
     "heundisk.units",
     "heundisk.integrability",
     "heundisk.heun",
+    "heundisk.results",
 )
 
 #: The results a user holds: each, and each of its public methods and properties, is listed.
@@ -40,6 +41,7 @@ RESULT_TYPES = (
     "heundisk.steady.SteadyMotion",
     "heundisk.integrability.Integrals",
     "heundisk.integrability.KimuraVerdict",
+    "heundisk.steady.SteadyMotions",
 )
 
 _DIRECTIVE = re.compile(r"^\.\. auto(\w+):: (\S+)\s*$")
@@ -146,8 +148,9 @@ def problems(text: str) -> list[str]:
             found.append(f"result type not listed: {dotted}")
             continue
         for attr, owner in _public_methods(cls):
-            # an inherited method (the result protocol's to_numpy) is listed where it is defined
-            entries = [n for n, o in objects.items() if o is owner]
+            # listed on the result type itself, or (an inherited method: the result protocol's
+            # to_numpy) where it is defined
+            entries = [n for n, o in objects.items() if o is owner or o is cls]
             if not any(f"{e}.{attr}" in names for e in entries):
                 found.append(f"member of a result type not listed: {dotted}.{attr}")
     return found
@@ -191,8 +194,8 @@ def test_the_check_fails_on_a_missing_entry_and_on_a_private_one():
     assert re.search(r"\bfrom_v0, ", text), "the page lists heundisk.steady.from_v0"
     broken = re.sub(r"\bfrom_v0, ", "", text, count=1)
     assert "public name not listed: heundisk.steady.from_v0" in problems(broken)
-    # a result type's method taken out
-    broken = re.sub(r"(autoclass:: heundisk\.solving\.table\.Table\n   :members: .*?)\bto_pandas, ",
+    # the result protocol's to_pandas taken out (every result type inherits it)
+    broken = re.sub(r"(autoclass:: heundisk\.results\.Result\n   :members: .*?), to_pandas\b",
                     r"\1", text)  # fmt: skip
     assert broken != text
     missing = "member of a result type not listed: heundisk.solving.table.Table.to_pandas"
