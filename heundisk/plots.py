@@ -562,8 +562,9 @@ def motion_figure(motion, *, periods: int = 3, points: int = 600):
 
     Examples
     --------
-    >>> from heundisk.motion import Motion, MotionState
-    >>> fig = motion_figure(Motion(Disk.euler_toy(), MotionState("1.0", 0, 1, -2)), points=50)
+    >>> from heundisk import InitialState
+    >>> from heundisk.motion import Motion
+    >>> fig = motion_figure(Motion(Disk.euler_toy(), InitialState("1.0", 1, -2, theta_dot0=0)), points=50)
     >>> [ax.get_label() for ax in fig.axes]
     ['(a)', '(b)', '(c)', '(d)']
     """

@@ -18,17 +18,34 @@ kind               SI unit             dimensionless unit    factor (SI = factor
 ``force``          N                   M g                   :math:`M g`
 ``energy``         J                   M g r                 :math:`M g r`
 ``angle``          rad                 rad                   1
+``specific_energy``  J/kg              g r                   :math:`g r`
+``force_per_weight``  M g              M g                   1
 =================  ==================  ====================  =========================
 
 A derivative with respect to the tilt (db/dθ, per radian) has the kind of its numerator. Tilts are
 angles, in radians; in input they may carry a unit, ``"85deg"`` (see
-:func:`heundisk.tilt.parse_theta`), in either convention. The equation (21) for b(θ) is
-linear and homogeneous, so a b(θ) table holds the same numbers in any unit of rate; the conversion
-matters for times, lengths and forces (the motion in time, steady motions, the normal force).
+:func:`heundisk.tilt.parse_theta`), in either convention.
 
-The command line builds a :class:`Units` from ``--radius METRES --g M_PER_S2 [--mass KG]``
+Two kinds exist for SI without a mass: ``specific_energy`` (J/kg, an energy per unit mass) and
+``force_per_weight`` (a force in units of M g, the same number in both systems);
+:meth:`Units.resolve` picks them for ``energy`` and ``force`` when no mass is given.
+
+**What SI means for a table of b(θ).** The system (17)–(18) in θ is linear and homogeneous and
+does not contain g: a state (θ0, b0, v0) given in rad/s has its particular solution b(θ),
+db/dθ and v0(θ) in rad/s, computed from the same numbers; no factor is applied, none is needed.
+The basis solutions b1 (b1 → 1 as θ → 0) and b2 (b2 ~ t⁻²) are **dimensionless**: solutions of
+a linear equation, fixed up to a constant factor by their normalisation, not rates. A basis
+table is the same in every system (its ``units`` say ``1``); a particular solution is
+``p b1 + q b2`` with p, q in the units of the rates (:func:`heundisk.integrals`).
+
+Every public function that computes physics takes ``units=`` (:func:`heundisk.solve`,
+:class:`heundisk.motion.Motion`, the functions of :mod:`heundisk.steady`,
+:func:`heundisk.integrals`): its inputs are read and its outputs given in those units.
+
+The command line builds a :class:`Units` from ``--radius METRES [--g M_PER_S2] [--mass KG]``
 (:func:`heundisk.cli.options.add_units_options`, :func:`heundisk.cli.options.units_from_args`),
-for every subcommand that adds those options.
+for every subcommand that computes physics. ``--radius`` alone means standard gravity,
+g = 9.80665 m/s² (:data:`STANDARD_GRAVITY`), here as in :meth:`Units.si`.
 
 Examples
 --------
@@ -56,7 +73,10 @@ import mpmath
 from .core.numbers import check_dps, to_fraction
 from .errors import ParameterError
 
-__all__ = ["KINDS", "Units"]
+__all__ = ["KINDS", "STANDARD_GRAVITY", "Units", "check_units"]
+
+STANDARD_GRAVITY = "9.80665"
+"""Standard gravity g in m/s² (exact, by definition: CGPM 1901), the default g of SI units."""
 
 # kind: (SI unit, dimensionless unit, exponents of (r, g, M) in the factor)
 KINDS: dict[str, tuple[str, str, tuple[Fraction, Fraction, int]]] = {
@@ -70,6 +90,8 @@ KINDS: dict[str, tuple[str, str, tuple[Fraction, Fraction, int]]] = {
     "force": ("N", "M g", (Fraction(0), Fraction(1), 1)),
     "energy": ("J", "M g r", (Fraction(1), Fraction(1), 1)),
     "angle": ("rad", "rad", (Fraction(0), Fraction(0), 0)),
+    "specific_energy": ("J/kg", "g r", (Fraction(1), Fraction(1), 0)),
+    "force_per_weight": ("M g", "M g", (Fraction(0), Fraction(0), 0)),
 }
 
 
@@ -90,32 +112,36 @@ class Units:
     Parameters
     ----------
     radius : number or str, optional
-        Rim radius r in metres (> 0). Given together with `g`, or not at all.
+        Rim radius r in metres (> 0); given, the units are SI.
     g : number or str, optional
-        Gravitational acceleration in m/s² (> 0).
+        Gravitational acceleration in m/s² (> 0), only with `radius`; standard gravity
+        (:data:`STANDARD_GRAVITY`, 9.80665) when `radius` comes alone.
     mass : number or str, optional
-        Mass M in kg (> 0), needed for forces and energies in SI; only with `radius` and `g`.
+        Mass M in kg (> 0), needed for forces and energies in SI; only with `radius`.
 
     Raises
     ------
     ParameterError
-        If only one of `radius` and `g` is given, `mass` without them, or a value is not
-        positive. The parameter named is the one at fault (``g`` when ``radius`` came alone).
+        If `g` or `mass` is given without `radius`, or a value is not positive. The
+        parameter named is the one at fault.
 
     Examples
     --------
-    >>> Units(radius=1)
+    >>> Units(radius="0.05").g  # standard gravity
+    Fraction(196133, 20000)
+    >>> Units(g="9.81")
     Traceback (most recent call last):
     ...
-    heundisk.errors.ParameterError: g must satisfy given with radius (SI units need both), ...
+    heundisk.errors.ParameterError: radius must satisfy given with g (SI units need a radius), ...
     >>> Units.si(radius="0.0381", g="9.81").describe()["rate"]
     'rad/s'
     """
 
     def __init__(self, radius: object = None, g: object = None, mass: object = None):
-        if (radius is None) != (g is None):
-            missing, given = ("g", "radius") if g is None else ("radius", "g")
-            raise ParameterError(missing, "nothing", f"given with {given} (SI units need both)")
+        if radius is None and g is not None:
+            raise ParameterError("radius", "nothing", "given with g (SI units need a radius)")
+        if radius is not None and g is None:
+            g = STANDARD_GRAVITY
         if mass is not None and radius is None:
             raise ParameterError("radius", "nothing", "given with mass (and g) for SI units")
         self.radius = None if radius is None else _positive(radius, "radius")
@@ -129,7 +155,7 @@ class Units:
         }
 
     @classmethod
-    def si(cls, radius: object, g: object = "9.80665", mass: object = None) -> Units:
+    def si(cls, radius: object, g: object = STANDARD_GRAVITY, mass: object = None) -> Units:
         """SI units for a disk of rim radius `radius` (m) under `g` (m/s², standard gravity)."""
         return cls(radius=radius, g=g, mass=mass)
 
@@ -137,6 +163,33 @@ class Units:
     def is_si(self) -> bool:
         """True for SI, False for the dimensionless convention."""
         return self.radius is not None
+
+    @property
+    def g_over_r(self) -> Fraction:
+        """g/r exactly: in s⁻² for SI, 1 in the dimensionless convention.
+
+        The equations of motion contain g only through g/r; with it in s⁻² and rates in rad/s
+        they give rates in rad/s and times in s without any factor (they are homogeneous).
+        """
+        if self.radius is None or self.g is None:
+            return Fraction(1)
+        return self.g / self.radius
+
+    def resolve(self, kind: str) -> str:
+        """The kind a quantity of `kind` is given as: ``energy`` and ``force`` without a mass.
+
+        In SI without a mass an energy is given per unit mass (``specific_energy``, J/kg) and
+        a force in units of the weight M g (``force_per_weight``); otherwise `kind` itself.
+
+        Examples
+        --------
+        >>> Units.si("0.05").resolve("energy"), Units.si("0.05", mass=1).resolve("energy")
+        ('specific_energy', 'energy')
+        """
+        self._kind(kind)
+        if self.is_si and self.mass is None:
+            return {"energy": "specific_energy", "force": "force_per_weight"}.get(kind, kind)
+        return kind
 
     def __repr__(self) -> str:
         if not self.is_si:
@@ -220,3 +273,48 @@ class Units:
             out[kind] = si if self.is_si else dimensionless
         out["theta"] = "rad (input may say deg: 85deg)"
         return out
+
+
+def check_units(units: object, g_over_r: object = None) -> Units:
+    """`units` checked (None is the dimensionless convention); the deprecated `g_over_r` mapped.
+
+    ``g_over_r=G`` (the older keyword of :class:`heundisk.motion.Motion` and
+    :mod:`heundisk.steady`: rates in the units in which g/r = G, lengths in r, forces in M g)
+    is the same computation as ``Units(radius=1, g=G)``; it warns (DeprecationWarning) and is
+    refused together with `units`.
+
+    Raises
+    ------
+    ParameterError
+        If `units` is not a :class:`Units` (naming ``units``), or both are given.
+
+    Examples
+    --------
+    >>> check_units(None).is_si
+    False
+    >>> check_units("SI")
+    Traceback (most recent call last):
+    ...
+    heundisk.errors.ParameterError: units must satisfy a heundisk.units.Units ..., got 'SI'
+    """
+    if units is None:
+        units = Units()
+    if not isinstance(units, Units):
+        raise ParameterError(
+            "units", repr(units), "a heundisk.units.Units (Units() or Units.si(radius, g))"
+        )
+    if g_over_r is None:
+        return units
+    import warnings
+
+    warnings.warn(
+        "g_over_r= is deprecated: give units=heundisk.units.Units.si(radius, g) (SI) instead",
+        DeprecationWarning,
+        stacklevel=3,
+    )
+    if units.is_si:
+        raise ParameterError("g_over_r", str(g_over_r), "not given with SI units (g/r follows)")
+    G = to_fraction(g_over_r, "g_over_r")
+    if G <= 0:
+        raise ParameterError("g_over_r", str(g_over_r), "g/r > 0")
+    return Units(radius=1, g=G)

@@ -49,6 +49,7 @@ import mpmath
 from ..core.numbers import check_dps
 from ..errors import HeundiskError, ParameterError
 from ..parameters import Disk
+from ..state import InitialState
 from .integrals import integrals
 
 __all__ = ["COLUMNS", "BifurcationData", "BifurcationPoint", "SteadyRow", "bifurcation"]
@@ -106,7 +107,7 @@ def _s(x: object, n: int) -> str:
 
 
 def _row(disk: Disk, family: str, m, theta: object, dps: int) -> SteadyRow:
-    I = integrals(disk, (theta, 0, m.b, m.v0), dps=dps)
+    I = integrals(disk, InitialState(theta, m.b, m.v0, theta_dot0=0), dps=dps)
     return SteadyRow(
         family,
         _s(m.theta, dps),
@@ -248,7 +249,7 @@ def bifurcation(
         if spin is not None:
             rows.append(_row(disk, "spinning", spin, t_star, dps))
     marks: list[BifurcationPoint] = []
-    rest = integrals(disk, (t_star, 0, 0, 0), dps=dps)
+    rest = integrals(disk, InitialState(t_star, 0, 0, theta_dot0=0), dps=dps)
     marks.append(
         BifurcationPoint(
             "rest at the straight-rolling tilt",
@@ -261,7 +262,7 @@ def bifurcation(
         )
     )
     vc = critical_spin(disk, dps=dps + 10)
-    crit = integrals(disk, (t_star, 0, 0, vc), dps=dps)
+    crit = integrals(disk, InitialState(t_star, 0, vc, theta_dot0=0), dps=dps)
     marks.append(
         BifurcationPoint(
             "critical spin of straight rolling",

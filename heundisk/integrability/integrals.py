@@ -23,13 +23,15 @@ of the derived energy (:func:`heundisk.equations._numeric.energy_arb`). The work
 is raised until every ball carries `dps` correct digits, else
 :class:`~heundisk.errors.PrecisionLossError`.
 
-Units (dimensionless, r = g = M = 1): E in M g r; b, v0, θ̇ and so p, q in √(g/r) (b1 and b2 are
-dimensionless functions of θ). ``Integrals.units`` names them.
+Units: those of ``units=`` (:class:`heundisk.units.Units`), dimensionless by default
+(r = g = M = 1): E in M g r; b, v0, θ̇ and so p, q in √(g/r) (b1 and b2 are dimensionless
+functions of θ). In SI p, q are in rad/s and E in J (J/kg without a mass). ``Integrals.units``
+names them.
 
 Examples
 --------
->>> from heundisk import Disk
->>> I = integrals(Disk.thin(), ("pi/3", 0, "1", "-2"), dps=20)
+>>> from heundisk import Disk, InitialState
+>>> I = integrals(Disk.thin(), InitialState("pi/3", "1", "-2", theta_dot0=0), dps=20)
 >>> mpmath.nstr(I.energy, 20), mpmath.nstr(I.p, 12), mpmath.nstr(I.q, 12)
 ('2.6472754037844386468', '1.09834170118', '0.714152835999')
 """
@@ -44,9 +46,11 @@ import flint
 import mpmath
 
 from ..core.balls import arb_from_fraction, arb_to_mpf, digits_of, flint_context
-from ..core.numbers import check_dps, to_fraction
+from ..core.numbers import check_dps
 from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
+from ..state import InitialState
+from ..units import Units, check_units
 
 __all__ = ["UNITS", "Integrals", "integrals", "integrals_balls"]
 
@@ -95,16 +99,31 @@ class Integrals:
 
 
 def _state(state: object) -> tuple[object, Fraction, Fraction, Fraction]:
-    """(θ0, θ̇0, b0, v0) of a MotionState or a 4-sequence; rates read exactly."""
-    names = ("theta0", "theta_dot0", "b0", "v0")
-    if all(hasattr(state, n) for n in names):
-        vals = [getattr(state, n) for n in names]
-    elif isinstance(state, (tuple, list)) and len(state) == 4:
-        vals = list(state)
-    else:
-        raise ParameterError("state", repr(state), "a MotionState or (theta0, theta_dot0, b0, v0)")
-    td, b0, v0 = (to_fraction(v, n) for v, n in zip(vals[1:], names[1:], strict=True))
-    return vals[0], td, b0, v0
+    """(θ0, θ̇0, b0, v0) of an InitialState with ``theta_dot0``; rates read exactly.
+
+    A 4-sequence (θ0, θ̇0, b0, v0), the order of the former ``MotionState``, is still read
+    for a transition, with a DeprecationWarning.
+    """
+    if isinstance(state, (tuple, list)) and len(state) == 4:
+        import warnings
+
+        warnings.warn(
+            "a (theta0, theta_dot0, b0, v0) tuple as the state of integrals() is deprecated: "
+            "give heundisk.InitialState(theta0, b0, v0, theta_dot0=...)",
+            DeprecationWarning,
+            stacklevel=3,
+        )
+        th0, td0, b0, v0 = state
+        state = InitialState(th0, b0, v0, theta_dot0=td0)
+    if not isinstance(state, InitialState):
+        raise ParameterError(
+            "state", repr(state), "a heundisk.InitialState(theta0, b0, v0, theta_dot0=...)"
+        )
+    if state.theta_dot0 is None:
+        raise ParameterError(
+            "theta_dot0", "None", "a tilt rate for the energy: InitialState(..., theta_dot0=...)"
+        )
+    return state.theta0, state.theta_dot0, state.b0, state.v0
 
 
 def _basis_at(disk: Disk, tilt: Any, work: int) -> tuple:
@@ -132,17 +151,20 @@ def _basis_at(disk: Disk, tilt: Any, work: int) -> tuple:
     return b1, db1, b2, db2
 
 
-def integrals_balls(disk: Disk, state: object, work: int) -> tuple[Any, Any, Any]:
+def integrals_balls(
+    disk: Disk, state: object, work: int, units: Units | None = None
+) -> tuple[Any, Any, Any]:
     """The balls (E, p, q) of a state at `work` digits of working precision (no digit target).
 
     For callers that need the balls themselves (the bifurcation data); :func:`integrals` raises
-    the precision until they carry the digits asked for.
+    the precision until they carry the digits asked for. Rates and results in `units`.
     """
     from ..equations._numeric import energy_arb
     from ..state import state_coefficients
     from ..tilt import tilt_at
 
     th0, td, b0, v0 = _state(state)
+    units = check_units(units)
     planar = disk.e == 0
     with mpmath.workdps(work), flint_context(work + 10):
         tilt = tilt_at(th0, work, planar, "theta0")
@@ -152,14 +174,17 @@ def integrals_balls(disk: Disk, state: object, work: int) -> tuple[Any, Any, Any
         )
         a, bt, e = (arb_from_fraction(Fraction(x)) for x in (disk.alpha, disk.beta, disk.e))
         z = flint.arb(0)
+        # p, q have the units of the rates (b1, b2 are dimensionless: no factor); E is
+        # computed from the dimensionless rates (divided by √(g/r)), then given in `units`
+        k = arb_from_fraction(units.g_over_r).sqrt()
         E = energy_arb(
             (
                 tilt.theta,
                 z,
                 z,
-                arb_from_fraction(td),
-                arb_from_fraction(b0),
-                arb_from_fraction(v0),
+                arb_from_fraction(td) / k,
+                arb_from_fraction(b0) / k,
+                arb_from_fraction(v0) / k,
                 z,
                 z,
             ),
@@ -167,20 +192,26 @@ def integrals_balls(disk: Disk, state: object, work: int) -> tuple[Any, Any, Any
             bt,
             e,
         )
+        if units.is_si and units.radius is not None and units.g is not None:
+            E *= arb_from_fraction(units.g * units.radius * (units.mass or 1))
     return E, p, q
 
 
-def integrals(disk: Disk, state: object, dps: int = 30) -> Integrals:
+def integrals(disk: Disk, state: object, dps: int = 30, *, units: Units | None = None) -> Integrals:
     """E and (p, q) of a state (θ0, θ̇0, b0, v0), proven to `dps` digits.
 
     Parameters
     ----------
     disk : Disk
-    state : MotionState or (theta0, theta_dot0, b0, v0)
-        θ0 in (0, π/2] (planar disks: (0, π)), strings such as ``"pi/3"`` allowed; rates in
-        √(g/r), read exactly (a float is its exact binary value).
+    state : InitialState
+        With its tilt rate ``theta_dot0`` (required). θ0 in (0, π/2] (planar disks: (0, π)),
+        strings such as ``"pi/3"`` allowed; rates in the units of `units`, read exactly (a float
+        is its exact binary value). (A tuple (θ0, θ̇0, b0, v0) is deprecated.)
     dps : int
         Correct significant digits of E, p and q.
+    units : Units, optional
+        Units of the rates and of the results (default dimensionless): in SI, p and q in rad/s,
+        E in J with a mass, in J/kg without one.
 
     Returns
     -------
@@ -197,20 +228,29 @@ def integrals(disk: Disk, state: object, dps: int = 30) -> Integrals:
     Examples
     --------
     >>> from heundisk import Disk
-    >>> I = integrals(Disk.euler_toy(), ("1.0", "0.5", "1", "-2"), dps=15)
+    >>> from heundisk import InitialState
+    >>> I = integrals(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0="0.5"), dps=15)
     >>> I.units["energy"], mpmath.nstr(I.energy, 15)
     ('M g r', '2.99677620813274')
     """
     check_dps(dps)
+    units = check_units(units)
+    th0, td0, b0, v0 = _state(state)  # a deprecated tuple warns once, here
+    state = InitialState(th0, b0, v0, theta_dot0=td0)
+    names = {
+        "energy": units.unit(units.resolve("energy")),
+        "p": units.unit("rate"),
+        "q": units.unit("rate"),
+    }
     need = dps + 2
     work = dps + 15
     for _ in range(_ATTEMPTS):
-        balls = integrals_balls(disk, state, work)
+        balls = integrals_balls(disk, state, work, units)
         short = [need - digits_of(z) for z in balls]
         if max(short) <= 0:
             with mpmath.workdps(dps):
                 mids = [+arb_to_mpf(z) for z in balls]
-            return Integrals(mids[0], mids[1], mids[2], balls, dps, dict(UNITS))
+            return Integrals(mids[0], mids[1], mids[2], balls, dps, names)
         work += int(min(max(short), 2 * work)) + 10
     names = [n for n, z in zip(("energy", "p", "q"), balls, strict=True) if digits_of(z) < need]
     raise PrecisionLossError(

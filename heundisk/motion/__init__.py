@@ -6,7 +6,8 @@ b(θ) and v0(θ) are first integrals; with the energy integral the tilt obeys
 Modules (each named after its concept):
 
 ``potential``
-    The state, its energy E and the effective potential U(θ) along the invariant curve.
+    The energy E of a state (an :class:`heundisk.InitialState` with ``theta_dot0``) and the
+    effective potential U(θ) along the invariant curve.
 ``turning_points``
     Roots of E − U bracketing θ0, their isolation and refinement, and the kind of motion.
 ``series``
@@ -22,13 +23,15 @@ Modules (each named after its concept):
 
 Examples
 --------
->>> from heundisk import Disk
->>> mo = Motion(Disk.euler_toy(), MotionState("1.0", 0, "1", "-2"), dps=20)
+>>> from heundisk import Disk, InitialState
+>>> mo = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0), dps=20)
 >>> mo.summary().kind
 'nutation'
 """
 
-from .potential import EffectivePotential, MotionState
+from typing import Any
+
+from .potential import EffectivePotential
 from .trajectory import COLUMNS, Motion, MotionSummary, TimeSeries
 from .turning_points import KINDS
 
@@ -37,7 +40,27 @@ __all__ = [
     "KINDS",
     "EffectivePotential",
     "Motion",
-    "MotionState",
     "MotionSummary",
     "TimeSeries",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    # MotionState(θ0, θ̇0, b0, v0), the former second state type (θ̇0 second): kept for a
+    # transition only, it warns and builds the one state, InitialState(θ0, b0, v0, theta_dot0=θ̇0)
+    if name == "MotionState":
+        import warnings
+
+        warnings.warn(
+            "heundisk.motion.MotionState is deprecated: use "
+            "heundisk.InitialState(theta0, b0, v0, theta_dot0=...)",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        from ..state import InitialState
+
+        def MotionState(theta0: object, theta_dot0: object, b0: object, v0: object):
+            return InitialState(theta0, b0, v0, theta_dot0=theta_dot0)
+
+        return MotionState
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

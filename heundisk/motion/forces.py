@@ -60,11 +60,11 @@ def contact_forces(pot: EffectivePotential, theta, theta_dot, b, v0, work: int) 
     Examples
     --------
     >>> from heundisk import Disk
-    >>> from heundisk.motion.potential import MotionState
+    >>> from heundisk import InitialState
 
     At rest upright the table carries the weight and no friction is needed:
 
-    >>> pot = EffectivePotential(Disk.thin(), MotionState("pi/2", 0, 0, 0))
+    >>> pot = EffectivePotential(Disk.thin(), InitialState("pi/2", 0, 0, theta_dot0=0))
     >>> with mpmath.workdps(20):
     ...     N, fu, fn = contact_forces(pot, mpmath.pi / 2, 0, 0, 0, 20)
     >>> mpmath.nstr(N, 10), abs(fu) + abs(fn) < 1e-18

@@ -23,14 +23,15 @@ from fractions import Fraction
 import mpmath
 
 from ..core.balls import mpf_from_fraction
-from ..core.numbers import check_dps, to_fraction
+from ..core.numbers import check_dps
 from ..errors import ParameterError
 from ..parameters import Disk
 from ..solving.front import solve
 from ..state import InitialState
 from ..tilt import parse_theta
+from ..units import Units, check_units
 
-__all__ = ["EffectivePotential", "MotionState", "Samples", "read_theta0"]
+__all__ = ["EffectivePotential", "Samples", "check_motion_state", "read_theta0"]
 
 
 def read_theta0(theta0: object, dps: int, disk: Disk | None = None) -> mpmath.mpf:
@@ -50,23 +51,6 @@ def read_theta0(theta0: object, dps: int, disk: Disk | None = None) -> mpmath.mp
         if disk is not None and disk.e != 0:
             raise
     return parse_theta(theta0, dps, "theta0", planar=True)
-
-
-class MotionState(InitialState):
-    """``MotionState(θ0, θ̇0, b0, v0)``: an :class:`~heundisk.state.InitialState` with its tilt rate.
-
-    The former positional order (θ̇0 second), kept so that existing scripts run; it builds
-    ``InitialState(theta0, b0, v0, theta_dot0=theta_dot0)``, the one state type, which
-    :class:`~heundisk.motion.Motion` takes directly (new code should use it, by keyword).
-
-    Examples
-    --------
-    >>> MotionState("1.2", "-0.3", "0.8", "-2").theta_dot0
-    Fraction(-3, 10)
-    """
-
-    def __init__(self, theta0: object, theta_dot0: object, b0: object, v0: object):
-        super().__init__(theta0, b0, v0, theta_dot0=theta_dot0)
 
 
 @dataclass
@@ -94,6 +78,34 @@ def _mpf(q: Fraction) -> mpmath.mpf:
     return mpf_from_fraction(q)
 
 
+def check_motion_state(state: object) -> Fraction:
+    """θ̇0 of a state for a motion: an :class:`~heundisk.InitialState` with ``theta_dot0``.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``state`` for another type, ``theta_dot0`` when it is None.
+
+    Examples
+    --------
+    >>> check_motion_state(InitialState("1.0", 1, -2))
+    Traceback (most recent call last):
+    ...
+    heundisk.errors.ParameterError: theta_dot0 must satisfy a tilt rate for a motion: ...
+    """
+    if not isinstance(state, InitialState):
+        raise ParameterError(
+            "state",
+            repr(state),
+            "a heundisk.InitialState(theta0, b0, v0, theta_dot0=...) (by keyword)",
+        )
+    if state.theta_dot0 is None:
+        raise ParameterError(
+            "theta_dot0", "None", "a tilt rate for a motion: InitialState(..., theta_dot0=...)"
+        )
+    return state.theta_dot0
+
+
 class EffectivePotential:
     r"""U(θ) of one state, its energy E and its tilt inertia J, at any precision.
 
@@ -101,36 +113,29 @@ class EffectivePotential:
     ----------
     disk : Disk
     state : InitialState
-        With its tilt rate ``theta_dot0`` (required here).
-    g_over_r : str, Fraction or number
-        The gravity ratio G = g/r in the units of the given rates (default 1: rates in √(g/r)).
-        Everything computed here is in the dimensionless units (rates divided by √G).
+        With its tilt rate ``theta_dot0`` (required here); rates in the units of `units`.
+    units : Units, optional
+        The units of the state's rates (default dimensionless, √(g/r)); only g/r matters here.
+        Everything computed here is in the dimensionless units (rates divided by √(g/r)).
 
     Examples
     --------
     At θ̇0 = 0 the energy is U(θ0), so E - U vanishes at θ0 (to the working precision):
 
-    >>> pot = EffectivePotential(Disk.euler_toy(), MotionState("1.0", 0, "1", "-2"))
+    >>> from heundisk import InitialState
+    >>> pot = EffectivePotential(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0))
     >>> s = pot.sample(["1.0"], dps=30)
     >>> abs(pot.energy(30) - s.U[0]) < mpmath.mpf(10) ** -28
     True
     """
 
-    def __init__(self, disk: Disk, state: InitialState, g_over_r: object = 1):
-        if not isinstance(state, InitialState):
-            raise ParameterError("state", repr(state), "a heundisk.InitialState")
-        if state.theta_dot0 is None:
-            raise ParameterError(
-                "theta_dot0", "None", "a tilt rate for a motion: InitialState(..., theta_dot0=...)"
-            )
+    def __init__(self, disk: Disk, state: InitialState, *, units: Units | None = None):
+        self.theta_dot0: Fraction = check_motion_state(state)  # as given (units of the rates)
         self.disk = disk
         self.state = state
-        self.theta_dot0: Fraction = state.theta_dot0  # θ̇0 as given (units of the rates)
+        self.units = check_units(units)
         read_theta0(state.theta0, 20, disk)  # past π/2 only for a planar disk
-        G = to_fraction(g_over_r, "g_over_r")
-        if G <= 0:
-            raise ParameterError("g_over_r", g_over_r, "g/r > 0")
-        self.g_over_r = G
+        self.g_over_r = self.units.g_over_r  # g/r in the units of the rates (s^-2 in SI)
 
     def constants(self, dps: int) -> tuple[mpmath.mpf, mpmath.mpf, mpmath.mpf, mpmath.mpf]:
         """(α, β, e, J) as mpf at `dps` digits."""

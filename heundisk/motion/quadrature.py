@@ -358,9 +358,9 @@ def nutation(pot: EffectivePotential, tp: TurningPoints, dps: int, *, guard: int
     Examples
     --------
     >>> from heundisk import Disk
-    >>> from heundisk.motion.potential import MotionState
+    >>> from heundisk import InitialState
     >>> from heundisk.motion.turning_points import turning_points
-    >>> pot = EffectivePotential(Disk.euler_toy(), MotionState("0.5", "0.1", "3", "1"))
+    >>> pot = EffectivePotential(Disk.euler_toy(), InitialState("0.5", "3", "1", theta_dot0="0.1"))
     >>> tp = turning_points(pot, digits=50)
     >>> nut = nutation(pot, tp, 20)
     >>> bool(nut.error["period"] < 1e-20 * nut.period)

@@ -29,7 +29,8 @@ from ..errors import MotionKindError, ParameterError, PrecisionLossError
 from ..parameters import Disk
 from ..results import Record, Rows, format_value, rows_text
 from ..state import InitialState
-from .potential import EffectivePotential, read_theta0
+from ..units import Units, check_units
+from .potential import EffectivePotential, check_motion_state, read_theta0
 from .quadrature import Nutation, _bounce, nutation, time_to_end
 from .series import horner_np
 from .turning_points import turning_points
@@ -286,11 +287,19 @@ class Motion:
     disk : Disk
     state : InitialState
         θ0, b0 = φ̇0, v0 = ψ̇0 and the tilt rate ``theta_dot0`` = θ̇0 (required here; rates in
-        the units fixed by `g_over_r`).
-    g_over_r : str or number
-        g/r in the units of the rates (default 1: dimensionless, time in √(r/g)).
+        the units of `units`).
+    units : Units, optional
+        The units of the inputs (the state's rates, the times of :meth:`at`) and of every
+        output (default dimensionless, r = g = M = 1). In SI (:meth:`Units.si
+        <heundisk.units.Units.si>`): rates in rad/s, times in s, lengths (the contact point)
+        in m; with a mass the energy in J and forces in N, without one the energy in J/kg and
+        forces in units of M g (:meth:`Units.resolve <heundisk.units.Units.resolve>`). Angles
+        and the friction ratio are the same in every system. :meth:`unit` names each.
     dps : int
         Significant digits of every result.
+    g_over_r : str or number, optional
+        Deprecated (DeprecationWarning): g/r in the units of the rates, lengths in r, forces
+        in M g; the same as ``units=Units(radius=1, g=g_over_r)``.
 
     Examples
     --------
@@ -300,23 +309,100 @@ class Motion:
     >>> s = mo.summary()
     >>> s.kind, mpmath.nstr(s.period, 20)
     ('nutation', '2.9338919819961029896')
+
+    The same state in SI, for a rim radius of 5 cm: the period in seconds is the dimensionless
+    one times √(r/g).
+
+    >>> from heundisk.units import Units
+    >>> si = Units.si(radius="0.05", g="9.80665")
+    >>> with mpmath.workdps(40):
+    ...     k = si.factor("rate", 40)  # √(g/r) in rad/s
+    ...     b0, v0, ref = mpmath.nstr(k, 40), mpmath.nstr(-2 * k, 40), s.period / k
+    >>> t = Motion(Disk.euler_toy(), InitialState("1.0", b0, v0, theta_dot0=0), units=si, dps=20)
+    >>> mpmath.nstr(t.summary().period, 20), mpmath.nstr(ref, 20)
+    ('0.20949264719104416487', '0.20949264719104416487')
     """
 
     def __init__(
-        self, disk: Disk, state: InitialState, *, g_over_r: object = 1, dps: int = 16
+        self,
+        disk: Disk,
+        state: InitialState,
+        *,
+        units: Units | None = None,
+        dps: int = 16,
+        g_over_r: object = None,
     ) -> None:
         from ..core.numbers import check_dps
 
+        check_motion_state(state)
+        self.units = check_units(units, g_over_r)
         self.disk = disk
         self.state = state
         self.dps = check_dps(dps)
-        self.pot = EffectivePotential(disk, state, g_over_r)
+        self.pot = EffectivePotential(disk, state, units=self.units)
         self._nut: Nutation | None = None
         self._summary: MotionSummary | None = None
 
     @property
     def _work(self) -> int:
         return self.dps + 5
+
+    #: The kind (:data:`heundisk.units.KINDS`) of every output of :meth:`summary` and :meth:`at`
+    #: that is not an angle or a pure number.
+    KINDS = {
+        "energy": "energy",
+        "period": "time",
+        "time_to_theta_min": "time",
+        "time_to_theta_max": "time",
+        "time_to_end": "time",
+        "time_to_flat": "time",
+        "event_time": "time",
+        "t": "time",
+        "contact_displacement": "length",
+        "x1": "length",
+        "x2": "length",
+        "normal_force": "force",
+        "normal_force_min": "force",
+        "theta_dot": "rate",
+        "phi_dot": "rate",
+        "psi_dot": "rate",
+    }
+
+    def unit(self, name: str) -> str:
+        """The unit of the output `name` (a field of the summary or a column of the series).
+
+        Examples
+        --------
+        >>> from heundisk import InitialState
+        >>> from heundisk.units import Units
+        >>> mo = Motion(Disk.thin(), InitialState(1, 1, -2, theta_dot0=0), units=Units.si("0.05"))
+        >>> mo.unit("period"), mo.unit("energy"), mo.unit("normal_force"), mo.unit("theta")
+        ('s', 'J/kg', 'M g', 'rad')
+        """
+        kind = self.KINDS.get(name)
+        if kind is None:
+            return "1" if name in ("friction_ratio_max", "lifts_off", "kind") else "rad"
+        return self.units.unit(self.units.resolve(kind))
+
+    def _scale(self, kind: str, work: int) -> mpmath.mpf:
+        """SI / dimensionless of a length, energy or force (rates and times come through g/r).
+
+        Energies: the summary has E·(g/r) in the units of the rates (E in M g r), so an energy
+        needs r² more (J/kg) and M (J); forces are computed in M g; lengths in r.
+        """
+        u = self.units
+        if not u.is_si or u.radius is None or u.g is None:
+            return mpmath.mpf(1)
+        with mpmath.workdps(work):
+            r, g = mpf_from_fraction(u.radius), mpf_from_fraction(u.g)
+            m = None if u.mass is None else mpf_from_fraction(u.mass)
+            if kind == "length":
+                return r
+            if kind == "energy":
+                return r * r * (1 if m is None else m)
+            if kind == "force":
+                return mpmath.mpf(1) if m is None else m * g
+        raise ParameterError("kind", repr(kind), "length, energy or force")
 
     def _turning(self):
         # roots to about twice the digits of the results (quadrature error ~ √(root error))
@@ -425,9 +511,21 @@ class Motion:
                 N = floor(N, path_size(self.pot, states, self._work), dps)
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
+            # lengths, energies and forces in the caller's units (rates and times are so by g/r)
+            L, F = self._scale("length", dps + 10), self._scale("force", dps + 10)
+            if out["contact_displacement"] is not None:
+                out["contact_displacement"] *= L
+            if out["normal_force_min"] is not None:
+                out["normal_force_min"] *= F
+            errors = {
+                k: v
+                * (L if k == "displacement" else F if k == "normal_force_min" else 1)
+                / (s if k == "period" else 1)
+                for k, v in errors.items()
+            }
             summary = MotionSummary(
                 kind=tp.kind,
-                energy=tp.energy * G,
+                energy=tp.energy * G * self._scale("energy", dps + 10),
                 dps=dps,
                 errors=errors,
                 meta=self._meta(),
@@ -650,6 +748,10 @@ class Motion:
             cols["t"] = ts
             for key in ("theta_dot", "phi_dot", "psi_dot"):
                 cols[key] = [x * s for x in cols[key]]
+            for key, kind in (("x1", "length"), ("x2", "length"), ("normal_force", "force")):
+                f = self._scale(kind, work)
+                if f != 1:
+                    cols[key] = [x * f for x in cols[key]]
         return TimeSeries(
             {c: cols[c] for c in (*COLUMNS, *RATES)}, dps, event_time, meta=self._meta()
         )

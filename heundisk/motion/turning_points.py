@@ -146,8 +146,8 @@ def turning_points(pot: EffectivePotential, *, digits: int) -> TurningPoints:
     Examples
     --------
     >>> from heundisk import Disk
-    >>> from heundisk.motion.potential import MotionState
-    >>> pot = EffectivePotential(Disk.euler_toy(), MotionState("1.0", "-0.3", "-1/3", "-2"))
+    >>> from heundisk import InitialState
+    >>> pot = EffectivePotential(Disk.euler_toy(), InitialState("1.0", "-1/3", "-2", theta_dot0="-0.3"))
     >>> tp = turning_points(pot, digits=30)
     >>> tp.kind, tp.theta_min < 1 < tp.theta_max
     ('nutation', True)

@@ -4,8 +4,13 @@ The closed forms come from the sympy derivation in :mod:`heundisk.equations.stea
 condition :math:`A b^2 + B b v_0 + C g/r = 0`, nutation ω², stability polynomial, critical
 spin), generated into :mod:`heundisk.steady._closed_forms`; nothing here imports sympy.
 
-Units: lengths in the rim radius r, rates in √(g/r) by default; with ``g_over_r`` = G the rates
-are in the units in which g/r = G (e.g. rad/s with G in s⁻²), lengths still in r.
+Units: every function takes ``units=`` (a :class:`heundisk.units.Units`), the units of its
+inputs and of its results: dimensionless by default (lengths in the rim radius r, rates in
+√(g/r), ω² in g/r); in SI (``Units.si(radius, g)``) rates in rad/s, ω² in 1/s², lengths (the
+contact circle's radius, in and out) in m. The closed forms contain g only through g/r and are
+homogeneous in the rates: with g/r in s⁻² they give rad/s directly; only lengths take a factor,
+r, applied in the balls. (``g_over_r=G``, rates in the units in which g/r = G and lengths in r,
+is deprecated: it is ``units=Units(radius=1, g=G)``.)
 
 Every number is evaluated in python-flint ball arithmetic at a working precision raised until
 the balls carry `dps` correct digits, so the printed digits of the closed forms are **proven**
@@ -40,7 +45,7 @@ True
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import Any, overload
 
@@ -64,6 +69,7 @@ from ..errors import (
 from ..parameters import Disk
 from ..results import Record, Rows, rows_text, units_description
 from ..tilt import exact_form, parse_theta, theta_ball
+from ..units import Units, check_units
 from . import _closed_forms as F
 
 __all__ = [
@@ -100,9 +106,11 @@ class SteadyMotion(Record):
         Radii of the circles of the contact point and of the centre of mass (units of r);
         ``inf`` for straight rolling (b = 0).
     g_over_r : mpmath.mpf
-        The gravity G = g/r the rates refer to.
+        The gravity G = g/r the rates refer to (1 dimensionless, in s⁻² in SI).
     dps : int
         Correct significant digits of every number.
+    units : Units
+        The units of the numbers (:meth:`unit` names the unit of each).
 
     Examples
     --------
@@ -123,6 +131,34 @@ class SteadyMotion(Record):
     cm_radius: mpmath.mpf
     g_over_r: mpmath.mpf
     dps: int
+    units: Units = field(default_factory=Units)
+
+    def unit(self, name: str) -> str:
+        """The unit of the attribute `name` in :attr:`units`.
+
+        Examples
+        --------
+        >>> from heundisk import Disk
+        >>> m = from_b(Disk.thin(), "pi/6", 4, units=Units.si("0.05"), dps=10)
+        >>> m.unit("b"), m.unit("omega2"), m.unit("contact_radius"), m.unit("period")
+        ('rad/s', 'rad^2/s^2', 'm', 's')
+        """
+        kinds = {
+            "b": "rate",
+            "v0": "rate",
+            "omega": "rate",
+            "omega2": "angular_accel",
+            "contact_radius": "length",
+            "cm_radius": "length",
+            "period": "time",
+            "g_over_r": "angular_accel",
+        }
+        if name == "theta":
+            return "rad"
+        if name not in kinds:
+            raise ParameterError("name", repr(name), "one of theta, " + ", ".join(kinds))
+        unit = self.units.unit(kinds[name])
+        return "rad^2/s^2" if unit == "rad/s^2" else unit
 
     @property
     def stable(self) -> bool:
@@ -177,20 +213,19 @@ def _exact(x: object, name: str) -> Fraction:
     return to_fraction(x, name)
 
 
-def _gravity(g_over_r: object) -> Fraction:
-    G = _exact(g_over_r, "g_over_r")
-    if G <= 0:
-        raise ParameterError("g_over_r", str(G), "g_over_r > 0")
-    return G
+def _radius(units: Units) -> Fraction:
+    """The length unit in r: the rim radius in m for SI, 1 dimensionless."""
+    return units.radius if units.is_si and units.radius is not None else Fraction(1)
 
 
 class _Context:
-    """The disk, gravity and tilt as balls at one working precision."""
+    """The disk, gravity, length unit and tilt as balls at one working precision."""
 
-    def __init__(self, disk: Disk, G: Fraction, theta: object, work: int):
+    def __init__(self, disk: Disk, units: Units, theta: object, work: int):
         self.disk = disk
         self.a, self.bt, self.e = (arb_from_fraction(q) for q in (disk.alpha, disk.beta, disk.e))
-        self.G = arb_from_fraction(G)
+        self.G = arb_from_fraction(units.g_over_r)
+        self.L = arb_from_fraction(_radius(units))  # lengths out: r in the units' length
         if theta is _STRAIGHT:
             self.theta = _straight_tilt_ball(disk)
         else:
@@ -205,9 +240,9 @@ class _Context:
             rc: flint.arb | str = _INF
             rm: flint.arb | str = _INF
         else:
-            rc = abs(v0 / b)
+            rc = abs(v0 / b) * self.L
             speed2 = F.centre_of_mass_speed_squared_arb(self.theta, b, v0, self.a, self.bt, self.e)
-            rm = _sqrt_nonneg(speed2) / abs(b)
+            rm = _sqrt_nonneg(speed2) / abs(b) * self.L
         return {"theta": self.theta, "b": b, "v0": v0, "omega2": w2, "rc": rc, "rm": rm}
 
 
@@ -415,11 +450,11 @@ class SteadyMotions(Rows, Sequence[SteadyMotion]):
         return f"SteadyMotions({disk}dps={self.dps}, {rows_text(len(self))})"
 
 
-def _motions(rows: list[dict[str, mpmath.mpf]], G: Fraction, dps: int) -> list[SteadyMotion]:
+def _motions(rows: list[dict[str, mpmath.mpf]], units: Units, dps: int) -> list[SteadyMotion]:
     with mpmath.workdps(dps):
-        g = mpf_from_fraction(G)
+        g = mpf_from_fraction(units.g_over_r)
     out = [
-        SteadyMotion(r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], g, dps)
+        SteadyMotion(r["theta"], r["b"], r["v0"], r["omega2"], r["rc"], r["rm"], g, dps, units)
         for r in rows
     ]
     return sorted(out, key=lambda m: (m.b, m.v0))
@@ -436,7 +471,13 @@ def _tilt_name(disk: Disk) -> str:
 
 
 def from_b(
-    disk: Disk, theta: object, b: object, *, g_over_r: object = 1, dps: int = 30
+    disk: Disk,
+    theta: object,
+    b: object,
+    *,
+    units: Units | None = None,
+    dps: int = 30,
+    g_over_r: object = None,
 ) -> SteadyMotion:
     r"""The steady motion at tilt θ with precession rate b: v0 = -(A b² + C G)/(B b), unique.
 
@@ -446,11 +487,14 @@ def from_b(
     theta : str, number or mpf
         Tilt in (0, π/2] (strings may use ``pi``).
     b : number or str
-        Precession rate φ̇, read exactly. b = 0 (straight rolling) only at tan θ = 2/e.
-    g_over_r : number or str
-        G = g/r (1 in the dimensionless units).
+        Precession rate φ̇ (in the rate unit of `units`), read exactly. b = 0 (straight
+        rolling) only at tan θ = 2/e.
+    units : Units, optional
+        Units of the inputs and of the results (default dimensionless); see the module.
     dps : int
         Correct significant digits of every returned number.
+    g_over_r : number or str, optional
+        Deprecated: G = g/r, rates in the units in which g/r = G (``Units(radius=1, g=G)``).
 
     Raises
     ------
@@ -468,8 +512,18 @@ def from_b(
     >>> m = from_b(Disk.thin(), "pi/6", 4, dps=15)
     >>> mpmath.nstr(m.v0, 15), m.stable
     ('-3.17542648054294', True)
+
+    The same motion in SI, for a rim radius of 5 cm under standard gravity: b and v0 in rad/s
+    (b = 4 √(g/r)), the contact circle in m.
+
+    >>> from heundisk.units import Units
+    >>> si = Units.si(radius="0.05")
+    >>> k = si.factor("rate", 40)
+    >>> s = from_b(Disk.thin(), "pi/6", mpmath.nstr(4 * k, 40), units=si, dps=15)
+    >>> mpmath.nstr(s.v0, 15), mpmath.nstr(m.v0 * k, 15), s.unit("v0")
+    ('-44.4710514454815', '-44.4710514454815', 'rad/s')
     """
-    G = _gravity(g_over_r)
+    units = check_units(units, g_over_r)
     bq = _exact(b, "b")
     if bq == 0:
         if _is_straight_tilt(disk, theta, dps + 15):
@@ -482,16 +536,22 @@ def from_b(
         )
 
     def compute(work: int):
-        c = _Context(disk, G, theta, work)
+        c = _Context(disk, units, theta, work)
         bb = arb_from_fraction(bq)
         v0 = -(c.A * bb**2 + c.C * c.G) / (c.B * bb)
         return [c.motion(bb, v0)]
 
-    return _motions(_certify(compute, dps), G, dps)[0]
+    return _motions(_certify(compute, dps), units, dps)[0]
 
 
 def from_v0(
-    disk: Disk, theta: object, v0: object, *, g_over_r: object = 1, dps: int = 30
+    disk: Disk,
+    theta: object,
+    v0: object,
+    *,
+    units: Units | None = None,
+    dps: int = 30,
+    g_over_r: object = None,
 ) -> SteadyMotions:
     r"""Every steady motion at tilt θ with spin v0: the roots b of :math:`A b^2 + B v_0 b + C G`.
 
@@ -513,7 +573,7 @@ def from_v0(
     ...
     heundisk.errors.NoSteadyMotionError: no steady motion at theta = 1.2 with v0 = 1/10: ...
     """
-    G = _gravity(g_over_r)
+    units = check_units(units, g_over_r)
     vq = _exact(v0, "v0")
     straight = _is_straight_tilt(disk, theta, dps + 15)
     if straight and (disk.e == 0 or disk.alpha == disk.beta) and vq == 0:
@@ -523,7 +583,7 @@ def from_v0(
         )
 
     def compute(work: int):
-        c = _Context(disk, G, _STRAIGHT if straight else theta, work)
+        c = _Context(disk, units, _STRAIGHT if straight else theta, work)
         V = arb_from_fraction(vq)
         if straight:
             # C = 0: b = 0, and b = -B v0 / A unless A = 8e(alpha - beta)/(4 + e^2) = 0
@@ -546,7 +606,7 @@ def from_v0(
         q = -(c.B * V + (root if not (c.B * V < 0) else -root)) / 2
         return [c.motion(q / c.A, V), c.motion(c.C * c.G / q, V)]
 
-    return SteadyMotions(_motions(_certify(compute, dps), G, dps), disk)
+    return SteadyMotions(_motions(_certify(compute, dps), units, dps), disk)
 
 
 def from_circle(
@@ -561,7 +621,7 @@ def from_circle(
     Parameters
     ----------
     contact_radius : number or str
-        R ≥ 0, in units of r.
+        R ≥ 0, in the length unit of `units` (r by default, m in SI).
 
     Examples
     --------
@@ -572,22 +632,25 @@ def from_circle(
     >>> [(mpmath.nstr(m.b, 6), mpmath.nstr(m.v0, 6), m.stable) for m in ms]
     [('-0.0588275', '1.17655', True), ('0.0588275', '-1.17655', True)]
     """
-    G = _gravity(g_over_r)
-    R = _exact(contact_radius, "contact_radius")
-    if R < 0:
-        raise ParameterError("contact_radius", str(R), "a radius >= 0 (units of r)")
+    units = check_units(units, g_over_r)
+    R_given = _exact(contact_radius, "contact_radius")
+    if R_given < 0:
+        raise ParameterError(
+            "contact_radius", str(R_given), f"a radius >= 0 (in {units.unit('length')})"
+        )
+    R = R_given / _radius(units)  # in r, exactly
     if _is_straight_tilt(disk, theta, dps + 15):
         # C = 0: b^2 (A + sigma B R) = 0, so every circle there has the radius |A/B|, and any b
         with flint_context(dps + 15):
-            c = _Context(disk, G, _STRAIGHT, dps + 15)
-            only = abs(c.A / c.B).str(10, radius=False)
+            c = _Context(disk, units, _STRAIGHT, dps + 15)
+            only = (abs(c.A / c.B) * c.L).str(10, radius=False)
         raise NoSteadyMotionError(
             f"at theta = {_theta_text(theta)}, the straight-rolling tilt, every circular steady "
             f"motion has the contact radius |A/B| = {only} (and any b): give v0 instead"
         )
 
     def compute(work: int):
-        c = _Context(disk, G, theta, work)
+        c = _Context(disk, units, theta, work)
         Rb = arb_from_fraction(R)
         rows = []
         for sigma in (1, -1) if R != 0 else (1,):
@@ -602,11 +665,11 @@ def from_circle(
         if not rows:
             raise NoSteadyMotionError(
                 f"no steady motion at theta = {_theta_text(theta)} on a contact circle of "
-                f"radius {R}"
+                f"radius {R_given}"
             )
         return rows
 
-    return SteadyMotions(_motions(_certify(compute, dps), G, dps), disk)
+    return SteadyMotions(_motions(_certify(compute, dps), units, dps), disk)
 
 
 def straight_rolling_tilt(disk: Disk, *, dps: int = 30) -> mpmath.mpf:
@@ -626,7 +689,7 @@ def straight_rolling_tilt(disk: Disk, *, dps: int = 30) -> mpmath.mpf:
 
 
 def straight_rolling(
-    disk: Disk, v0: object, *, g_over_r: object = 1, dps: int = 30
+    disk: Disk, v0: object, *, units: Units | None = None, dps: int = 30, g_over_r: object = None
 ) -> SteadyMotion:
     """The straight rolling (b = 0) with spin v0 at the tilt of :func:`straight_rolling_tilt`.
 
@@ -637,17 +700,19 @@ def straight_rolling(
     >>> mpmath.nstr(m.omega2, 12), m.stable, m.contact_radius
     ('-0.2', False, mpf('+inf'))
     """
-    G = _gravity(g_over_r)
+    units = check_units(units, g_over_r)
     vq = _exact(v0, "v0")
 
     def compute(work: int):
-        c = _Context(disk, G, _STRAIGHT, work)
+        c = _Context(disk, units, _STRAIGHT, work)
         return [c.motion(flint.arb(0), arb_from_fraction(vq))]
 
-    return _motions(_certify(compute, dps), G, dps)[0]
+    return _motions(_certify(compute, dps), units, dps)[0]
 
 
-def critical_spin(disk: Disk, *, g_over_r: object = 1, dps: int = 30) -> mpmath.mpf:
+def critical_spin(
+    disk: Disk, *, units: Units | None = None, dps: int = 30, g_over_r: object = None
+) -> mpmath.mpf:
     r"""The spin above which straight rolling is stable, :math:`\dot\psi_c > 0`.
 
     The closed form (:func:`heundisk.equations.steady.critical_spin_squared`):
@@ -666,10 +731,10 @@ def critical_spin(disk: Disk, *, g_over_r: object = 1, dps: int = 30) -> mpmath.
     >>> mpmath.nstr(critical_spin(Disk.euler_toy(), dps=20), 20)
     '0.59696219764019467639'
     """
-    G = _gravity(g_over_r)
+    units = check_units(units, g_over_r)
 
     def compute(work: int):
-        c = _Context(disk, G, _STRAIGHT, work)
+        c = _Context(disk, units, _STRAIGHT, work)
         v2 = F.critical_spin_squared_at_tilt_arb(c.theta, c.G, c.a, c.bt, c.e)
         return [{"v": v2.sqrt()}]
 
@@ -677,7 +742,7 @@ def critical_spin(disk: Disk, *, g_over_r: object = 1, dps: int = 30) -> mpmath.
 
 
 def centre_of_mass_at_rest(
-    disk: Disk, theta: object, *, g_over_r: object = 1, dps: int = 30
+    disk: Disk, theta: object, *, units: Units | None = None, dps: int = 30, g_over_r: object = None
 ) -> SteadyMotions:
     r"""The steady motions at tilt θ whose centre of mass does not move (b and -b).
 
@@ -690,10 +755,10 @@ def centre_of_mass_at_rest(
     >>> [mpmath.nstr(m.b**2, 15) for m in centre_of_mass_at_rest(Disk.thin(), "pi/6", dps=15)]
     ['8.0', '8.0']
     """
-    G = _gravity(g_over_r)
+    units = check_units(units, g_over_r)
 
     def compute(work: int):
-        c = _Context(disk, G, theta, work)
+        c = _Context(disk, units, theta, work)
         b2, ratio = F.centre_of_mass_rest_arb(c.theta, c.G, c.a, c.bt, c.e)
         if b2.contains(0) or not b2 > 0:
             raise NoSteadyMotionError(
@@ -707,11 +772,11 @@ def centre_of_mass_at_rest(
             rows.append(row)
         return rows
 
-    return SteadyMotions(_motions(_certify(compute, dps), G, dps), disk)
+    return SteadyMotions(_motions(_certify(compute, dps), units, dps), disk)
 
 
 def stability_boundary(
-    disk: Disk, theta: object, *, g_over_r: object = 1, dps: int = 30
+    disk: Disk, theta: object, *, units: Units | None = None, dps: int = 30, g_over_r: object = None
 ) -> list[mpmath.mpf]:
     r"""The b > 0 at which circular rolling at tilt θ changes stability (ω² = 0).
 
@@ -726,11 +791,11 @@ def stability_boundary(
     >>> [mpmath.nstr(x, 10) for x in stability_boundary(Disk.euler_toy(), "1.2", dps=10)]
     ['0.2718342933', '0.7984014308']
     """
-    G = _gravity(g_over_r)
+    units = check_units(units, g_over_r)
     straight = _is_straight_tilt(disk, theta, dps + 15)
 
     def compute(work: int):
-        c = _Context(disk, G, _STRAIGHT if straight else theta, work)
+        c = _Context(disk, units, _STRAIGHT if straight else theta, work)
         p2, p1, p0 = F.stability_polynomial_arb(c.theta, c.a, c.bt, c.e)
         p1, p0 = p1 * c.G, p0 * c.G**2
         if straight:
