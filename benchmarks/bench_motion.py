@@ -21,12 +21,14 @@ import mpmath
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from heundisk import Disk
+from heundisk import Disk, InitialState
 from heundisk.equations._numeric import time_rhs_np
-from heundisk.motion import Motion, MotionState
+from heundisk.motion import Motion
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 STATE = ("1.0", "-0.3", "-1/3", "-2")  # the Euler's Disk toy, a generic nutation
+THETA0, THETA_DOT0, B0, V0 = STATE  # (the order of the time integration)
+TOY_STATE = InitialState(theta0=THETA0, b0=B0, v0=V0, theta_dot0=THETA_DOT0)
 Y0 = [1.0, 0.0, 0.0, -0.3, -1 / 3, -2.0, 0.0, 0.0]
 PERIODS = 100
 METHODS = {
@@ -38,7 +40,7 @@ METHODS = {
 
 
 def reference(t_end: str):
-    mo = Motion(Disk.euler_toy(), MotionState(*STATE), dps=30)
+    mo = Motion(Disk.euler_toy(), TOY_STATE, dps=30)
     c = mo.at([t_end]).columns
     return [float(c[k][0]) for k in ("theta", "phi", "x1", "x2")]
 
@@ -65,14 +67,20 @@ def run(method: str, rtol: float, t_end: float, ref):
 def timings(repeat: int) -> list[str]:
     lines = []
     best = min(
-        _time(lambda: Motion(Disk.euler_toy(), MotionState(*STATE), dps=30).summary())
+        _time(
+            lambda: Motion(
+                Disk.euler_toy(),
+                TOY_STATE,
+                dps=30,
+            ).summary()
+        )
         for _ in range(repeat)
     )
     lines.append(
         f"summary of a state at 30 digits (cold: turning points, quadratures, forces): "
         f"{best:.2f} s (target <= 1 s)"
     )
-    mo = Motion(Disk.euler_toy(), MotionState(*STATE), dps=16)
+    mo = Motion(Disk.euler_toy(), TOY_STATE, dps=16)
     mo.summary()
     times = [repr(float(t)) for t in np.linspace(0, 1000, 10_000)]
     best = min(_time(lambda: mo.at(times)) for _ in range(repeat))
@@ -96,7 +104,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="fewer tolerances, 10 periods")
     args = ap.parse_args()
     periods = 10 if args.quick else PERIODS
-    mo = Motion(Disk.euler_toy(), MotionState(*STATE), dps=30)
+    mo = Motion(Disk.euler_toy(), TOY_STATE, dps=30)
     with mpmath.workdps(40):
         t_end = mo.summary().period * periods
     ref = reference(mpmath.nstr(t_end, 35))

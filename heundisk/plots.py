@@ -564,7 +564,8 @@ def motion_figure(motion, *, periods: int = 3, points: int = 600):
     --------
     >>> from heundisk import InitialState
     >>> from heundisk.motion import Motion
-    >>> fig = motion_figure(Motion(Disk.euler_toy(), InitialState("1.0", 1, -2, theta_dot0=0)), points=50)
+    >>> state = InitialState("1.0", 1, -2, theta_dot0=0)
+    >>> fig = motion_figure(Motion(Disk.euler_toy(), state), points=50)
     >>> [ax.get_label() for ax in fig.axes]
     ['(a)', '(b)', '(c)', '(d)']
     """

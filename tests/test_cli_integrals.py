@@ -82,7 +82,9 @@ def close(x, ref, digits: int) -> bool:
 @pytest.mark.parametrize(("preset", "state", "other"), STATES, ids=IDS)
 def test_integrals_are_those_of_the_python_api(preset, state, other, tmp_path):
     doc = cli_json(tmp_path, preset, state)
-    ref = integrals(Disk.preset(preset), state, dps=DPS).to_dict()
+    th0, td0, b0, v0 = state
+    one = InitialState(th0, b0, v0, theta_dot0=td0)
+    ref = integrals(Disk.preset(preset), one, dps=DPS).to_dict()
     assert {k: doc[k] for k in ("energy", "p", "q", "units", "dps")} == {
         k: ref[k] for k in ("energy", "p", "q", "units", "dps")
     }

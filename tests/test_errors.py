@@ -19,8 +19,9 @@ BUILTIN_EXCEPTIONS = {
 }
 # The built-in raises that stay, each for a reason (file, exception):
 KEPT = {
-    # the module __getattr__ protocol
+    # the module __getattr__ protocol (heundisk.motion's keeps the deprecated MotionState)
     ("__init__.py", "AttributeError"),
+    ("motion/__init__.py", "AttributeError"),
     # `python -m heundisk`: the CLI's exit status
     ("__main__.py", "SystemExit"),
     # to_pandas without pandas installed: the Python convention for a missing optional

@@ -4,9 +4,9 @@ their level set of (p, q), minima exactly where the steady module says ω² > 0.
 import mpmath
 import pytest
 
-from heundisk import Disk, ParameterError
+from heundisk import Disk, InitialState, ParameterError
 from heundisk.integrability.bifurcation import bifurcation
-from heundisk.motion import EffectivePotential, MotionState
+from heundisk.motion import EffectivePotential
 
 
 @pytest.fixture(scope="module", params=[Disk.thin(), Disk.euler_toy()], ids=["thin", "toy"])
@@ -38,7 +38,7 @@ def test_steady_rows_are_critical_points_of_the_reduced_potential(data):
     rows = [r for r in data.rows if r.family == "circles"][::3]
     h = mpmath.mpf(10) ** -6
     for r in rows:
-        pot = EffectivePotential(data.disk, MotionState(r.theta, 0, r.b, r.v0))
+        pot = EffectivePotential(data.disk, InitialState(r.theta, r.b, r.v0, theta_dot0=0))
         with mpmath.workdps(30):
             t = mpmath.mpf(r.theta)
             s = pot.sample([t - h, t, t + h], dps=30)
@@ -53,7 +53,7 @@ def test_the_check_can_fail():
     d = bifurcation(Disk.euler_toy(), points=2, tilts=("pi/6", "pi/3"), dps=15)
     circles = [r for r in d.rows if r.family == "circles"]
     a, b = circles[0], circles[-1]  # tilts pi/6 and pi/3
-    pot = EffectivePotential(d.disk, MotionState(a.theta, 0, a.b, b.v0))
+    pot = EffectivePotential(d.disk, InitialState(a.theta, a.b, b.v0, theta_dot0=0))
     with mpmath.workdps(30):
         s = pot.sample([mpmath.mpf(a.theta)], dps=30)
         assert abs(s.dU[0]) > mpmath.mpf(10) ** -3

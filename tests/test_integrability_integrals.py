@@ -8,24 +8,28 @@ import mpmath
 import pytest
 
 import heundisk
-from heundisk import Disk, ParameterError, solve
-from heundisk.motion import EffectivePotential, Motion, MotionState
-from heundisk.solving import InitialState
+from heundisk import Disk, InitialState, ParameterError, solve
+from heundisk.motion import EffectivePotential, Motion
 
 DPS = 30
 # a thick, a planar and a hoop nutation (the planar one crosses the upright, theta > pi/2)
 MOTIONS = [
-    (Disk.euler_toy(), MotionState("1.0", 0, "1", "-2")),
-    (Disk.thin(), MotionState("1.2", "0.3", "1", "-2")),
-    (Disk.hoop(), MotionState("1.2", "0.3", "0.5", "1")),
+    (Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0)),
+    (Disk.thin(), InitialState("1.2", "1", "-2", theta_dot0="0.3")),
+    (Disk.hoop(), InitialState("1.2", "0.5", "1", theta_dot0="0.3")),
 ]
 TIMES = ["0.7", "1.9", "3.3", "5.05"]
+
+
+def _state(t):
+    """A state written here as (θ0, θ̇0, b0, v0), as the one state type."""
+    return InitialState(t[0], t[2], t[3], theta_dot0=t[1])
 
 
 def _relative_changes(disk, states, ref):
     out = []
     for st in states:
-        got = heundisk.integrals(disk, st, dps=DPS)
+        got = heundisk.integrals(disk, st if isinstance(st, InitialState) else _state(st), dps=DPS)
         with mpmath.workdps(80):
             out.append(
                 max(
@@ -69,7 +73,7 @@ def test_integrals_are_constant_along_a_motion(disk, state):
 def test_p_q_rebuild_the_state_from_the_hypergeometric_basis(disk, state):
     # independent: b1, b2 from the hypergeometric method at 60 digits; p b1 + q b2 and its
     # derivative must give back b0 and the b'(theta0) of the state's own particular solution
-    got = heundisk.integrals(disk, state, dps=DPS)
+    got = heundisk.integrals(disk, _state(state), dps=DPS)
     th0, _, b0, v0 = state
     one = solve(disk, [th0], solution="regular", method="hypergeometric", dps=60)
     two = solve(disk, [th0], solution="log", method="hypergeometric", dps=60)
@@ -85,13 +89,13 @@ def test_p_q_rebuild_the_state_from_the_hypergeometric_basis(disk, state):
             abs(p * one.db_dtheta[0]) + abs(q * two.db_dtheta[0])
         )
         assert abs(db - part.db_dtheta[0]) < dtol, mpmath.nstr(db - part.db_dtheta[0], 3)
-    E = EffectivePotential(disk, MotionState(*state)).energy(DPS + 5)
+    E = EffectivePotential(disk, _state(state)).energy(DPS + 5)
     with mpmath.workdps(DPS + 5):
         assert abs(E - mpmath.mpf(got.balls[0].mid())) < mpmath.mpf(10) ** -DPS * abs(E)
 
 
 def test_balls_hold_the_digits_and_units_are_named():
-    got = heundisk.integrals(Disk.hoop(), ("1.2", "0.3", "0.5", "1"), dps=25)
+    got = heundisk.integrals(Disk.hoop(), _state(("1.2", "0.3", "0.5", "1")), dps=25)
     for z in got.balls:
         assert z.rad() < abs(z) * flint.arb(10) ** -25
     assert got.units == {"energy": "M g r", "p": "sqrt(g/r)", "q": "sqrt(g/r)"}
@@ -100,8 +104,14 @@ def test_balls_hold_the_digits_and_units_are_named():
 
 @pytest.mark.parametrize(
     ("state", "name"),
-    [(("2.0", 0, 1, 1), "theta0"), (("1", 0, 1), "state"), (("1", "x", 1, 1), "theta_dot0")],
+    [
+        (lambda: InitialState("2.0", 1, 1, theta_dot0=0), "theta0"),
+        (lambda: ("1", 0, 1), "state"),
+        (lambda: InitialState("1", 1, 1), "theta_dot0"),
+        (lambda: InitialState("1", 1, 1, theta_dot0="x"), "theta_dot0"),
+    ],
+    ids=["thick-past-upright", "not-a-state", "no-tilt-rate", "bad-tilt-rate"],
 )
 def test_bad_states_name_the_parameter(state, name):
     with pytest.raises(ParameterError, match=name):
-        heundisk.integrals(Disk.euler_toy(), state, dps=20)
+        heundisk.integrals(Disk.euler_toy(), state(), dps=20)

@@ -11,10 +11,10 @@ import mpmath
 import pytest
 from _motion_reference import constants, crossing, trajectory
 
-from heundisk import Disk
+from heundisk import Disk, InitialState
 from heundisk.cli import main
 from heundisk.equations._numeric import time_rhs_mp
-from heundisk.motion import Motion, MotionState
+from heundisk.motion import Motion
 
 
 def _rel(a, b):
@@ -23,7 +23,7 @@ def _rel(a, b):
 
 def test_from_the_upright_moving_down_the_way_goes_to_theta_min_and_back():
     # regression: theta_dot0 < 0 at theta0 = pi/2 gave reaches_upright with time_to_end 0.0
-    mo = Motion(Disk.euler_toy(), MotionState("pi/2", "-0.1", "0.3", "1"), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16)
     s = mo.summary()
     assert s.kind == "reaches_upright"
     # issue 20: an independent 30-42-digit Newton-Euler integration (15 digits given)
@@ -44,7 +44,7 @@ def test_from_the_upright_moving_down_the_way_goes_to_theta_min_and_back():
 
 def test_from_the_upright_moving_down_the_time_series_follows_the_integration():
     # regression: --t failed ("the inversion of t(sigma) did not converge")
-    mo = Motion(Disk.euler_toy(), MotionState("pi/2", "-0.1", "0.3", "1"), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16)
     ser = mo.at(["0", "1", "2.3", "4"])
     with mpmath.workdps(25):
         f = trajectory(Disk.euler_toy(), mpmath.pi / 2, "-0.1", "0.3", "1")
@@ -67,7 +67,7 @@ def test_from_the_upright_at_rest_tipping_outwards_ends_at_once(capsys):
         y = (mpmath.pi / 2, 0, 0, 0, mpmath.mpf(3), mpmath.mpf("0.3"), 0, 0)
         accel = time_rhs_mp(0, y, a, bt, e)[3]
     assert accel > 0, accel
-    mo = Motion(disk, MotionState("pi/2", 0, 3, "0.3"), dps=16)
+    mo = Motion(disk, InitialState("pi/2", 3, "0.3", theta_dot0=0), dps=16)
     s = mo.summary()
     assert (s.kind, s.time_to_end) == ("reaches_upright", 0)
     # Newton's law for the centre, at rest at pi/2: N = 1 + z'' = 1 - (e/2) theta''
@@ -103,7 +103,7 @@ def test_from_the_upright_at_rest_tipping_outwards_ends_at_once(capsys):
 @pytest.mark.parametrize("rate", ["0", "-0.1"])
 def test_from_the_upright_with_no_precession_is_legal(rate):
     # regression: exit 1, "a value cancels ... (is it 0 there?)": b0 = 0 at the rounded pi/2
-    mo = Motion(Disk.euler_toy(), MotionState("pi/2", rate, 0, 1), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("pi/2", 0, 1, theta_dot0=rate), dps=16)
     s = mo.summary()
     assert s.kind == "reaches_upright"
     if rate == "0":
@@ -124,7 +124,7 @@ def test_from_the_upright_with_no_precession_is_legal(rate):
 
 def test_a_part_in_b2_is_a_barrier_the_motion_is_a_nutation():
     # regression: printed falls_flat; issue 20 (independent integration): theta_min ~ 3.536e-10
-    mo = Motion(Disk.thin(), MotionState("1e-6", 0, 1, 1), dps=16)
+    mo = Motion(Disk.thin(), InitialState("1e-6", 1, 1, theta_dot0=0), dps=16)
     s = mo.summary()
     assert s.kind == "nutation"
     assert abs(s.theta_min - mpmath.mpf("3.536e-10")) <= mpmath.mpf("0.0005e-10"), s.theta_min
@@ -133,7 +133,7 @@ def test_a_part_in_b2_is_a_barrier_the_motion_is_a_nutation():
 
 def test_a_tiny_part_in_b2_is_a_barrier_too():
     # regression: printed falls_flat; b0 = 1e-12 puts a part q ~ 8.4e-16 of b2 in b
-    mo = Motion(Disk.thin(), MotionState("0.3", "-0.1", "1e-12", 0), dps=16)
+    mo = Motion(Disk.thin(), InitialState("0.3", "1e-12", 0, theta_dot0="-0.1"), dps=16)
     assert mo.pot.barrier(20) != 0
     s = mo.summary()
     assert s.kind == "nutation"
@@ -141,7 +141,7 @@ def test_a_tiny_part_in_b2_is_a_barrier_too():
 
 
 def test_no_part_in_b2_falls_flat():
-    mo = Motion(Disk.euler_toy(), MotionState("0.5", 0, 0, 0), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("0.5", 0, 0, theta_dot0=0), dps=16)
     assert mo.pot.barrier(20) == 0
     assert mo.summary().kind == "falls_flat"
 
@@ -150,7 +150,7 @@ def test_no_part_in_b2_falls_flat():
 def test_the_barrier_nutation_agrees_with_the_time_integration():
     # mpmath's Taylor integration over one period (~45 s): theta(T/2) = theta_min, theta(T) =
     # theta_max, and the advances of phi, psi and of the contact point
-    mo = Motion(Disk.thin(), MotionState("1e-6", 0, 1, 1), dps=16)
+    mo = Motion(Disk.thin(), InitialState("1e-6", 1, 1, theta_dot0=0), dps=16)
     s = mo.summary()
     with mpmath.workdps(18):
         f = trajectory(Disk.thin(), mpmath.mpf("1e-6"), 0, 1, 1)
@@ -188,7 +188,7 @@ def _pendulum(disk, theta0):
 @functools.cache
 def _flat25():
     """euler-toy 0.5, 0, 0, 0 at 25 digits (the compound pendulum), shared by two tests."""
-    return Motion(Disk.euler_toy(), MotionState("0.5", 0, 0, 0), dps=25).summary()
+    return Motion(Disk.euler_toy(), InitialState("0.5", 0, 0, theta_dot0=0), dps=25).summary()
 
 
 def test_the_time_to_fall_flat():
@@ -241,9 +241,9 @@ def test_falls_flat_names_only_a_turning_point_it_visits():
     # regression: theta_max was the orbit's upper turning point even for a disk moving straight
     # down; b = v0 = 0 is the compound pendulum: theta_max is where sin + (e/2) cos = E again
     disk = Disk.euler_toy()
-    down = Motion(disk, MotionState("0.5", "-0.1", 0, 0), dps=8).summary()
+    down = Motion(disk, InitialState("0.5", 0, 0, theta_dot0="-0.1"), dps=8).summary()
     assert down.kind == "falls_flat" and down.theta_max is None, down.theta_max
-    up = Motion(disk, MotionState("0.5", "0.1", 0, 0), dps=8)
+    up = Motion(disk, InitialState("0.5", 0, 0, theta_dot0="0.1"), dps=8)
     _, _, e = constants(disk)
     with mpmath.workdps(20):
         J = constants(disk)[0] + 1 + e * e / 4
@@ -259,11 +259,11 @@ def test_a_start_upright_falling_back_grazes_the_second_rim():
         a, bt, e = constants(disk)
         accel = time_rhs_mp(0, (mpmath.pi / 2, 0, 0, 0, mpmath.mpf("0.3"), 1, 0, 0), a, bt, e)[3]
     assert accel < 0, accel  # the tilt falls back from pi/2: theta_max = pi/2, both rims touch
-    mo = Motion(disk, MotionState("pi/2", 0, "0.3", 1), dps=8)
+    mo = Motion(disk, InitialState("pi/2", "0.3", 1, theta_dot0=0), dps=8)
     assert len(mo.notes()) == 1 and "both rims" in mo.notes()[0], mo.notes()
     # no note for a planar disk (regular upright) or a nutation below pi/2
-    assert Motion(Disk.thin(), MotionState("pi/2", 0, "0.3", 1), dps=8).notes() == []
-    assert Motion(disk, MotionState("1.0", 0, "1", "-2"), dps=8).notes() == []
+    assert Motion(Disk.thin(), InitialState("pi/2", "0.3", 1, theta_dot0=0), dps=8).notes() == []
+    assert Motion(disk, InitialState("1.0", "1", "-2", theta_dot0=0), dps=8).notes() == []
 
 
 @pytest.mark.slow
@@ -299,7 +299,7 @@ def test_a_rounded_steady_state_is_its_small_nutation():
     from heundisk import steady
 
     disk = Disk.euler_toy()
-    mo = Motion(disk, MotionState("1.2", 0, "0.0474621792975", -3), dps=12)
+    mo = Motion(disk, InitialState("1.2", "0.0474621792975", -3, theta_dot0=0), dps=12)
     s = mo.summary()
     assert s.kind == "nutation"
     # the independent references: the steady module's closed-form omega^2 at this tilt (ball
@@ -327,7 +327,7 @@ def test_a_rounded_steady_state_is_its_small_nutation():
 def test_a_huge_spin_has_two_turning_points():
     # regression: refused; the gyroscopic stiffness (U'' ~ 3e12) puts the other turning point
     # 2.7e-13 from theta0, inside the scan's first step (the fast sibling of the next test)
-    tp = Motion(Disk.euler_toy(), MotionState("1.0", 0, 0, "1e6"), dps=8)._turning()
+    tp = Motion(Disk.euler_toy(), InitialState("1.0", 0, "1e6", theta_dot0=0), dps=8)._turning()
     assert tp.kind == "nutation" and tp.theta_max == 1, tp
     assert 1e-13 < 1 - tp.theta_min < 1e-12, tp.theta_min
 
@@ -336,7 +336,7 @@ def test_a_huge_spin_has_two_turning_points():
 def test_a_huge_spin_is_a_fast_tiny_nutation():
     # the period, the amplitude and the advances against the Newton-Euler integration (~7 s)
     disk = Disk.euler_toy()
-    s = Motion(disk, MotionState("1.0", 0, 0, "1e6"), dps=16).summary()
+    s = Motion(disk, InitialState("1.0", 0, "1e6", theta_dot0=0), dps=16).summary()
     assert s.kind == "nutation"
     with mpmath.workdps(36):  # theta - 1 ~ 1e-13 to 16 digits of itself: 29 digits of theta
         f = trajectory(disk, mpmath.mpf(1), 0, 0, "1e6")
@@ -352,7 +352,7 @@ def test_a_huge_spin_is_a_fast_tiny_nutation():
 def test_a_tilt_below_1e_minus_8_is_a_nutation_behind_its_barrier():
     # regression: refused (the scan started at 1e-8, above theta0): the fast sibling of the
     # two slow tests below (the turning points only)
-    mo = Motion(Disk.thin(), MotionState("1e-9", 0, 1, 1), dps=8)
+    mo = Motion(Disk.thin(), InitialState("1e-9", 1, 1, theta_dot0=0), dps=8)
     tp = mo._turning()
     assert tp.kind == "nutation" and _rel(tp.theta_max, "1e-9") <= 1e-25, tp.theta_max
     assert 0 < tp.theta_min < mpmath.mpf("1e-13"), tp.theta_min
@@ -363,7 +363,7 @@ def test_a_tilt_below_1e_minus_8_at_a_quarter_period():
     # the motion at a quarter period against the Newton-Euler integration (~15 s): the time
     # series uses the period and the series of t(u), a wrong quadrature moves theta there
     disk = Disk.thin()
-    mo = Motion(disk, MotionState("1e-9", 0, 1, 1), dps=16)
+    mo = Motion(disk, InitialState("1e-9", 1, 1, theta_dot0=0), dps=16)
     s = mo.summary()
     ser = mo.at([s.period / 4])
     with mpmath.workdps(22):
@@ -383,7 +383,7 @@ def test_a_tilt_below_1e_minus_8_at_a_quarter_period():
 def test_a_tilt_below_1e_minus_8_reaches_its_theta_min_at_half_the_period():
     # the Newton-Euler integration through the barrier (b ~ 1e10 there; ~40 s)
     disk = Disk.thin()
-    s = Motion(disk, MotionState("1e-9", 0, 1, 1), dps=16).summary()
+    s = Motion(disk, InitialState("1e-9", 1, 1, theta_dot0=0), dps=16).summary()
     with mpmath.workdps(22):
         half = trajectory(disk, mpmath.mpf("1e-9"), 0, 1, 1)(s.period / 2)
     assert _rel(s.theta_min, half[0]) <= 4e-16, (s.theta_min, half[0])
@@ -436,7 +436,7 @@ def test_the_flat_limit_of_the_forces_from_the_sympy_derivation():
 
 
 def _upright(eps, dps=16):
-    return Motion(Disk.thin(), MotionState("pi/2", eps, 0, "0.5"), dps=dps)
+    return Motion(Disk.thin(), InitialState("pi/2", 0, "0.5", theta_dot0=eps), dps=dps)
 
 
 def test_near_the_separatrix_the_saddle_is_found_and_mapped():
@@ -514,5 +514,5 @@ def test_a_failure_to_converge_names_the_range():
 def test_the_nodes_per_digit_of_the_documented_range():
     # README and --dps help: about 5 nodes per digit on the README's state, so 4096 nodes reach
     # about 800 digits; measured at 100 digits (512 nodes), a power of two above 5 per digit
-    mo = Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "-1/3", "-2"), dps=100)
+    mo = Motion(Disk.euler_toy(), InitialState("1.0", "-1/3", "-2", theta_dot0="-0.3"), dps=100)
     assert mo.nutation().nodes <= 8 * 100, mo.nutation().nodes

@@ -14,9 +14,10 @@ import numpy as np
 import pytest
 from _time_integration import integrate_motion
 
-from heundisk import Disk, PrecisionLossError
+from heundisk import Disk, InitialState, PrecisionLossError
 from heundisk.cli import main
-from heundisk.motion import Motion, MotionState
+from heundisk.motion import Motion
+from heundisk.units import Units
 
 # theta0, theta_dot0, b0, v0 for the toy: up to pi/2 directly, after the lower turning point,
 # and (far above theta_min) on the linear map without a turning point
@@ -25,7 +26,7 @@ RATES = {"rising": "0.6", "falling": "-0.6"}
 
 @cache
 def _toy(rate):
-    return Motion(Disk.euler_toy(), MotionState("1.0", rate, "1", "-2"), dps=16)
+    return Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=rate), dps=16)
 
 
 @pytest.fixture(scope="module", params=list(RATES))
@@ -96,7 +97,7 @@ def test_the_falling_start_passes_the_lower_turning_point():
 
 def test_without_a_turning_point_on_the_way():
     # theta_dot0 > 0, far above theta_min: the way is the linear map from theta0 to pi/2
-    mo = Motion(Disk.euler_toy(), MotionState("1.2", "0.8", "1", "-2"), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("1.2", "1", "-2", theta_dot0="0.8"), dps=16)
     s = mo.summary()
     assert s.kind == "reaches_upright"
     assert mo.event_path().theta_root is None
@@ -147,7 +148,10 @@ def test_gravity_ratio_rescales_the_event_time():
     rate = RATES["rising"]
     mo = _toy(rate)
     fast = Motion(
-        Disk.euler_toy(), MotionState("1.0", str(2 * float(rate)), "2", "-4"), g_over_r=4, dps=16
+        Disk.euler_toy(),
+        InitialState("1.0", "2", "-4", theta_dot0=str(2 * float(rate))),
+        units=Units(radius=1, g=4),  # g/r = 4
+        dps=16,
     )
     a, b = mo.at(["0.3"]), fast.at(["0.15"])
     assert abs(b.event_time - a.event_time / 2) < 1e-14
@@ -175,7 +179,7 @@ def test_the_float_path_agrees_with_the_mpmath_path():
     # dps 20 in mpmath: two evaluations of two series built at different precisions
     rate = RATES["falling"]
     fast = _toy(rate)
-    slow = Motion(Disk.euler_toy(), MotionState("1.0", rate, "1", "-2"), dps=20)
+    slow = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=rate), dps=20)
     times = ["0", "0.1", "0.7", "1.3"]
     a, b = fast.at(times).columns, slow.at(times).columns
     for key in ("theta", "theta_dot", "phi", "psi", "x1", "x2", "normal_force", "phi_dot"):

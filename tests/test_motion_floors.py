@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from heundisk import Disk
+from heundisk import Disk, InitialState
 from heundisk.equations._numeric import time_rhs_np
-from heundisk.motion import Motion, MotionState
+from heundisk.motion import Motion
 
 THIN = (0.25, 0.5, 0.0)
 SYMMETRIC = ("pi/2", "0.1", "0", "1")  # thin disk nutating about the upright
@@ -25,7 +25,11 @@ SYMMETRIC = ("pi/2", "0.1", "0", "1")  # thin disk nutating about the upright
 
 @pytest.mark.parametrize("dps", [16, 30])
 def test_symmetric_nutation_has_an_exact_zero_precession(dps):
-    s = Motion(Disk.thin(), MotionState(*SYMMETRIC), dps=dps).summary()
+    s = Motion(
+        Disk.thin(),
+        InitialState(SYMMETRIC[0], SYMMETRIC[2], SYMMETRIC[3], theta_dot0=SYMMETRIC[1]),
+        dps=dps,
+    ).summary()
     assert s.kind == "nutation"
     assert s.delta_phi == 0  # exactly: below 10^-dps of the integral of |b| over the period
     assert s.delta_psi > 1  # the floor is relative to the size: real values are untouched
@@ -33,7 +37,7 @@ def test_symmetric_nutation_has_an_exact_zero_precession(dps):
 
 
 def test_straight_upright_rolling_needs_exactly_no_friction():
-    s = Motion(Disk.thin(), MotionState("pi/2", "0", "0", "1"), dps=30).summary()
+    s = Motion(Disk.thin(), InitialState("pi/2", "0", "1", theta_dot0="0"), dps=30).summary()
     assert s.kind == "steady"
     assert s.friction_ratio_max == 0
     assert s.normal_force_min == 1 and s.lifts_off is False
@@ -89,7 +93,7 @@ def _fall(y0, theta_stop):
 
 
 def test_falling_flat_with_a_negative_normal_force_is_reported():
-    s = Motion(Disk.thin(), MotionState("1.0", "-5", "0", "0"), dps=16).summary()
+    s = Motion(Disk.thin(), InitialState("1.0", "0", "0", theta_dot0="-5"), dps=16).summary()
     assert s.kind == "falls_flat"
     ref = _fall([1.0, 0, 0, -5.0, 0, 0, 0, 0], 0.05)
     assert ref.min() < -20  # Newton's law: the table would have to pull the disk down
@@ -98,7 +102,7 @@ def test_falling_flat_with_a_negative_normal_force_is_reported():
 
 
 def test_falling_flat_on_the_table_reports_its_minimum():
-    s = Motion(Disk.thin(), MotionState("0.5", "-0.2", "0", "0"), dps=16).summary()
+    s = Motion(Disk.thin(), InitialState("0.5", "0", "0", theta_dot0="-0.2"), dps=16).summary()
     assert s.kind == "falls_flat"
     assert s.lifts_off is False and s.friction_ratio_max > 0
     ref = _fall([0.5, 0, 0, -0.2, 0, 0, 0, 0], 1e-3)
@@ -139,6 +143,6 @@ def test_a_failure_names_the_digits_asked_for(monkeypatch):
     from heundisk.motion import quadrature
 
     monkeypatch.setattr(quadrature, "_N_MAX", quadrature._N_MIN)  # no room to converge
-    mo = Motion(Disk.thin(), MotionState("1.0", "0.1", "1", "1"), dps=30)
+    mo = Motion(Disk.thin(), InitialState("1.0", "1", "1", theta_dot0="0.1"), dps=30)
     with pytest.raises(PrecisionLossError, match="did not converge to 30 digits"):
         mo.summary()

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from heundisk import Disk
+from heundisk import Disk, InitialState
 from heundisk.equations._numeric import time_rhs_np
-from heundisk.motion import Motion, MotionState
+from heundisk.motion import Motion
 
 LIFTING = ("0.8", "0", "3", "-1")  # an ordinary-looking state of the toy: N < 0 near theta_min
 TOY = (7 / 27, 0.5, 1 / 3)
@@ -22,7 +22,11 @@ TOY = (7 / 27, 0.5, 1 / 3)
 
 @pytest.fixture(scope="module")
 def lifting():
-    return Motion(Disk.euler_toy(), MotionState(*LIFTING), dps=16)
+    return Motion(
+        Disk.euler_toy(),
+        InitialState(LIFTING[0], LIFTING[2], LIFTING[3], theta_dot0=LIFTING[1]),
+        dps=16,
+    )
 
 
 def _newton_normal_force(ts, y0, t_end):

@@ -10,8 +10,8 @@ constraint x' = psi' r u that produced the contact path.
 import mpmath
 import pytest
 
-from heundisk import Disk
-from heundisk.motion import Motion, MotionState
+from heundisk import Disk, InitialState
+from heundisk.motion import Motion
 
 
 def _attitude(th, ph, ps):
@@ -63,7 +63,7 @@ def _contact_point_speed(mo, t, flip=False):
 
 @pytest.fixture(scope="module")
 def toy():
-    return Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "-1/3", "-2"), dps=30)
+    return Motion(Disk.euler_toy(), InitialState("1.0", "-1/3", "-2", theta_dot0="-0.3"), dps=30)
 
 
 @pytest.mark.parametrize("t", ["0.7", "5.3", "1000000.1"])

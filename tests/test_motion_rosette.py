@@ -24,10 +24,10 @@ import numpy as np
 import pytest
 from _time_integration import integrate
 
-from heundisk import Disk
+from heundisk import Disk, InitialState
 from heundisk.cli import main
 from heundisk.cli.motion import SUMMARY_KEYS
-from heundisk.motion import Motion, MotionState
+from heundisk.motion import Motion
 from heundisk.motion.rosette import rosette
 
 pytestmark = pytest.mark.float_sensitive
@@ -46,7 +46,9 @@ def _float(x: str) -> float:
 
 def _points(case, periods, per_period):
     disk, state = case
-    s = Motion(disk, MotionState(*state), dps=16).summary()
+    s = Motion(
+        disk, InitialState(state[0], state[2], state[3], theta_dot0=state[1]), dps=16
+    ).summary()
     assert s.kind == "nutation"
     T = float(s.period)
     times = np.linspace(0.0, periods * T, periods * per_period + 1)
@@ -150,7 +152,7 @@ def test_a_centre_short_of_digits_is_flagged_by_its_error_estimate(toy):
 def test_a_centre_short_of_digits_is_recomputed_at_more_digits(toy):
     ref = toy[0].rosette_centre  # 16 digits
     disk, state = TOY
-    mo = Motion(disk, MotionState(*state), dps=8)
+    mo = Motion(disk, InitialState(state[0], state[2], state[3], theta_dot0=state[1]), dps=8)
     nut = mo.nutation()
     nut.error["delta_phi"] = mpmath.mpf(10) ** -5  # pretend Δφ is known to 5 digits only
     s = mo.summary()
@@ -204,7 +206,9 @@ def test_rosette_against_the_30_digit_taylor_integration(case):
     from _motion_reference import trajectory
 
     disk, state = case
-    s = Motion(disk, MotionState(*state), dps=25).summary()
+    s = Motion(
+        disk, InitialState(state[0], state[2], state[3], theta_dot0=state[1]), dps=25
+    ).summary()
     with mpmath.workdps(30):
         th0 = mpmath.pi / 2 if state[0] == "pi/2" else mpmath.mpf(state[0])
         f = trajectory(disk, th0, *(Fraction(x) for x in state[1:]))

@@ -135,7 +135,7 @@ def test_without_mass_forces_stay_in_mg_and_energy_is_per_kilogram(capsys):
 @pytest.mark.parametrize(
     "extra, option",
     [
-        (["--radius", R], "--g"),
+        (["--mass", "1"], "--radius"),
         (["--g", G], "--radius"),
         (["--mass", M], "--radius"),
         (["--radius", "-1", "--g", G], "--radius"),

@@ -8,8 +8,8 @@ rest, b^2 = g/(alpha r sin theta), psi' = -b cos theta (closed form, exact in th
 import mpmath
 import pytest
 
-from heundisk import Disk
-from heundisk.motion import Motion, MotionState
+from heundisk import Disk, InitialState
+from heundisk.motion import Motion
 
 DIGITS = 60
 
@@ -41,7 +41,7 @@ def _thin_centre_at_rest(theta0: str):
 
 def test_thin_disk_with_its_centre_at_rest_is_steady():
     b0, v0 = _thin_centre_at_rest("1.0")
-    s = Motion(Disk.thin(), MotionState("1.0", 0, b0, v0), dps=30).summary()
+    s = Motion(Disk.thin(), InitialState("1.0", b0, v0, theta_dot0=0), dps=30).summary()
     assert s.kind == "steady"
     assert s.period is None
     assert s.theta_min == s.theta_max
@@ -52,7 +52,7 @@ def test_thin_disk_with_its_centre_at_rest_is_steady():
 
 def test_thin_disk_contact_point_circles_the_resting_centre():
     b0, v0 = _thin_centre_at_rest("1.0")
-    mo = Motion(Disk.thin(), MotionState("1.0", 0, b0, v0), dps=30)
+    mo = Motion(Disk.thin(), InitialState("1.0", b0, v0, theta_dot0=0), dps=30)
     ser = mo.at(["0", "0.7", "3.1", "1e6"])
     with mpmath.workdps(30):
         c = mpmath.mpc(0, mpmath.cos(1))  # the centre of mass: x + y = (0, cos theta) at t = 0
@@ -66,7 +66,7 @@ def test_thin_disk_contact_point_circles_the_resting_centre():
 def test_a_steady_motion_of_a_thick_disk():
     toy = Disk.euler_toy()
     v0 = _steady_spin(toy, "1.2", "2")
-    s = Motion(toy, MotionState("1.2", 0, "2", v0), dps=30).summary()
+    s = Motion(toy, InitialState("1.2", "2", v0, theta_dot0=0), dps=30).summary()
     assert s.kind == "steady"
     assert abs(s.normal_force_min - 1) < mpmath.mpf(10) ** -28  # height constant: N = M g
 
@@ -78,7 +78,7 @@ def test_off_the_steady_spin_the_tilt_nutates(offset):
     v0 = _steady_spin(toy, "1.2", "2")
     with mpmath.workdps(DIGITS):
         v0 = mpmath.nstr(mpmath.mpf(v0) + mpmath.mpf(offset), DIGITS)
-    s = Motion(toy, MotionState("1.2", 0, "2", v0), dps=16).summary()
+    s = Motion(toy, InitialState("1.2", "2", v0, theta_dot0=0), dps=16).summary()
     assert s.kind == "nutation"
     assert s.theta_min < s.theta_max
 
@@ -91,11 +91,13 @@ def test_agrees_with_the_steady_module_and_its_small_nutation_period():
     toy = Disk.euler_toy()
     m = from_b(toy, "1.0", "2", dps=40)
     v0 = mpmath.nstr(m.v0, 40)
-    assert Motion(toy, MotionState("1.0", 0, "2", v0), dps=30).summary().kind == "steady"
+    assert (
+        Motion(toy, InitialState("1.0", "2", v0, theta_dot0=0), dps=30).summary().kind == "steady"
+    )
     # small nutations about it: the period tends to 2 pi / omega, the defect ~ amplitude^2
     defect = {}
     for rate in ("1e-3", "1e-4"):
-        s = Motion(toy, MotionState("1.0", rate, "2", v0), dps=20).summary()
+        s = Motion(toy, InitialState("1.0", "2", v0, theta_dot0=rate), dps=20).summary()
         assert s.kind == "nutation"
         with mpmath.workdps(40):
             defect[rate] = s.period * m.omega / (2 * mpmath.pi) - 1
@@ -108,7 +110,7 @@ def test_steady_contact_point_runs_on_the_circle_of_the_steady_module():
 
     toy = Disk.euler_toy()
     m = from_b(toy, "1.2", "0.8", dps=40)
-    mo = Motion(toy, MotionState("1.2", 0, "0.8", mpmath.nstr(m.v0, 40)), dps=30)
+    mo = Motion(toy, InitialState("1.2", "0.8", mpmath.nstr(m.v0, 40), theta_dot0=0), dps=30)
     c = mo.at(["0", "1.3", "2.9", "7.7"]).columns
     with mpmath.workdps(30):
         pts = [mpmath.mpc(a, b) for a, b in zip(c["x1"], c["x2"], strict=True)]

@@ -5,9 +5,10 @@ import numpy as np
 import pytest
 from _time_integration import integrate
 
-from heundisk import Disk, HeundiskError, ParameterError
-from heundisk.motion import Motion, MotionState
-from heundisk.solving.front import InitialState, solve
+from heundisk import Disk, HeundiskError, InitialState, ParameterError
+from heundisk.motion import Motion
+from heundisk.solving.front import solve
+from heundisk.units import Units
 
 # float64 and long-double results: `make test-portable` runs them under another CPU dispatch
 pytestmark = pytest.mark.float_sensitive
@@ -17,12 +18,16 @@ STATE = ("1.0", "-0.3", "-1/3", "-2")
 
 @pytest.fixture(scope="module")
 def toy16():
-    return Motion(Disk.euler_toy(), MotionState(*STATE), dps=16)
+    return Motion(
+        Disk.euler_toy(), InitialState(STATE[0], STATE[2], STATE[3], theta_dot0=STATE[1]), dps=16
+    )
 
 
 @pytest.fixture(scope="module")
 def toy25():
-    return Motion(Disk.euler_toy(), MotionState(*STATE), dps=25)
+    return Motion(
+        Disk.euler_toy(), InitialState(STATE[0], STATE[2], STATE[3], theta_dot0=STATE[1]), dps=25
+    )
 
 
 def test_initial_values(toy25):
@@ -68,7 +73,12 @@ def test_precession_rate_at_a_late_time_is_b_of_theta(toy25):
 def test_gravity_ratio_rescales_time(toy16):
     # with g/r = 4 the same motion runs twice as fast: rates doubled, times halved
     s1 = toy16.summary()
-    fast = Motion(Disk.euler_toy(), MotionState("1.0", "-0.6", "-2/3", "-4"), g_over_r=4, dps=16)
+    fast = Motion(
+        Disk.euler_toy(),
+        InitialState("1.0", "-2/3", "-4", theta_dot0="-0.6"),
+        units=Units(radius=1, g=4),
+        dps=16,
+    )
     s4 = fast.summary()
     assert abs(s4.period - s1.period / 2) < 1e-14
     assert abs(s4.delta_phi - s1.delta_phi) < 1e-14
@@ -85,7 +95,7 @@ def test_a_motion_that_falls_flat_has_no_time_series(monkeypatch):
     # such states are rare (no centrifugal barrier), so the kind is imposed here
     from heundisk.motion.turning_points import TurningPoints
 
-    mo = Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "1", "-2"), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0="-0.3"), dps=16)
     tp = TurningPoints("falls_flat", mpmath.mpf(1), None, None, mpmath.mpf(0), 30, mpmath.mpf(0))
     monkeypatch.setattr(mo, "_turning", lambda: tp)
     monkeypatch.setattr(mo, "summary", lambda: type("S", (), {"time_to_end": None})())
@@ -96,7 +106,9 @@ def test_a_motion_that_falls_flat_has_no_time_series(monkeypatch):
 
 
 def _follow_through_the_upright(state, periods, rtol, tol):
-    mo = Motion(Disk.thin(), MotionState(*state), dps=16)
+    mo = Motion(
+        Disk.thin(), InitialState(state[0], state[2], state[3], theta_dot0=state[1]), dps=16
+    )
     s = mo.summary()
     assert s.kind == "nutation" and s.theta_min < mpmath.pi / 2 < s.theta_max
     T = float(s.period)
@@ -137,8 +149,10 @@ def test_thin_disk_wobbles_through_the_upright_for_100_periods():
 def test_a_planar_state_past_the_upright_is_the_mirror_image():
     # the half-turn about a diameter (e = 0): (theta, theta_dot, b, v0) -> (pi - theta, -theta_dot,
     # b, -v0) is the same motion seen with the axis reversed (heundisk.steady.read_tilt)
-    up = Motion(Disk.thin(), MotionState("pi-1.4", "-0.3", "0.2", "1"), dps=16).summary()
-    down = Motion(Disk.thin(), MotionState("1.4", "0.3", "0.2", "-1"), dps=16).summary()
+    up = Motion(
+        Disk.thin(), InitialState("pi-1.4", "0.2", "1", theta_dot0="-0.3"), dps=16
+    ).summary()
+    down = Motion(Disk.thin(), InitialState("1.4", "0.2", "-1", theta_dot0="0.3"), dps=16).summary()
     with mpmath.workdps(16):
         assert abs(up.theta_max - (mpmath.pi - down.theta_min)) < 1e-13
         assert abs(up.period - down.period) < 1e-13
@@ -148,14 +162,14 @@ def test_a_planar_state_past_the_upright_is_the_mirror_image():
 
 def test_a_thick_disk_refuses_a_tilt_past_the_upright():
     with pytest.raises(ParameterError, match="theta0 must satisfy 0 < theta <= pi/2"):
-        Motion(Disk.euler_toy(), MotionState("2.0", 0, 1, -2))
+        Motion(Disk.euler_toy(), InitialState("2.0", 1, -2, theta_dot0=0))
 
 
 def test_a_start_at_a_turning_point_keeps_every_digit():
     # theta_dot0 = 0: theta0 is a turning point and sin u0 = -1 exactly; reading u0 with asin
     # from the rounded m and h gave the time origin to only about half the working digits (at
     # 30 digits theta(1) was wrong from the 27th digit on). Reference: the same state at 45 digits.
-    state = MotionState("1.0", "0", "1", "-2")
+    state = InitialState("1.0", "1", "-2", theta_dot0="0")
     c30 = Motion(Disk.euler_toy(), state, dps=30).at(["0", "1"]).columns
     c45 = Motion(Disk.euler_toy(), state, dps=45).at(["1"]).columns
     with mpmath.workdps(45):

@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 from _time_integration import integrate_motion
 
-from heundisk import Disk, ParameterError
-from heundisk.motion import Motion, MotionState
+from heundisk import Disk, InitialState, ParameterError
+from heundisk.motion import Motion
 from heundisk.motion.potential import EffectivePotential
 from heundisk.motion.turning_points import turning_points
 
 
 def test_turning_points_are_the_extremes_of_the_integrated_tilt():
-    mo = Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "-1/3", "-2"), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("1.0", "-1/3", "-2", theta_dot0="-0.3"), dps=16)
     s = mo.summary()
     m = integrate_motion(
         Disk.euler_toy(),
@@ -31,7 +31,7 @@ def test_turning_points_are_the_extremes_of_the_integrated_tilt():
 
 
 def test_energy_minus_potential_vanishes_at_the_roots():
-    pot = EffectivePotential(Disk.thin(), MotionState("0.8", "0.2", "1.5", "-1"))
+    pot = EffectivePotential(Disk.thin(), InitialState("0.8", "1.5", "-1", theta_dot0="0.2"))
     tp = turning_points(pot, digits=60)
     s = pot.sample([tp.theta_min, tp.theta_max], 70)
     E = pot.energy(70)
@@ -40,14 +40,14 @@ def test_energy_minus_potential_vanishes_at_the_roots():
 
 
 def test_theta0_is_the_upper_turning_point_when_the_disk_starts_falling():
-    s = Motion(Disk.euler_toy(), MotionState("1.0", 0, "1", "-2"), dps=20).summary()
+    s = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=0), dps=20).summary()
     # U'(theta0) > 0 here (checked: the tilt starts decreasing), so theta0 = theta_max ... or min
     assert s.kind == "nutation"
     assert mpmath.mpf("1.0") in (s.theta_min, s.theta_max)
 
 
 def test_a_thick_disk_that_reaches_the_upright_is_an_event_not_an_error():
-    s = Motion(Disk.euler_toy(), MotionState("1.0", "0.3", "1", "-2"), dps=16).summary()
+    s = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0="0.3"), dps=16).summary()
     assert s.kind == "reaches_upright"
     assert s.theta_max is None and s.period is None
     # against scipy: the tilt crosses pi/2 at the reported time
@@ -63,7 +63,7 @@ def test_time_to_end_matches_the_crossing_of_scipy():
 
     from heundisk.equations._numeric import time_rhs_np
 
-    s = Motion(Disk.euler_toy(), MotionState("1.0", "0.3", "1", "-2"), dps=16).summary()
+    s = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0="0.3"), dps=16).summary()
     p = (7 / 27, 0.5, 1 / 3)
 
     def up(t, y, *a):
@@ -84,10 +84,10 @@ def test_time_to_end_matches_the_crossing_of_scipy():
 
 def test_motion_state_rejects_bad_values():
     with pytest.raises(ParameterError, match="theta_dot0"):
-        MotionState("1.0", "fast", 1, 1)
+        InitialState("1.0", 1, 1, theta_dot0="fast")
     # past pi/2 only a planar disk can go (Motion checks the disk); pi and beyond never
     with pytest.raises(ParameterError, match="theta0"):
-        MotionState("3.2", 0, 1, 1)
+        InitialState("3.2", 1, 1, theta_dot0=0)
 
 
 @pytest.mark.parametrize("rate", ["0.3", "-0.3"])
@@ -99,7 +99,7 @@ def test_time_to_the_upright_and_the_forces_on_the_way(rate):
     from heundisk.equations._numeric import time_rhs_np
     from heundisk.equations._numeric_forces import normal_force_np
 
-    s = Motion(Disk.euler_toy(), MotionState("1.0", rate, "1", "-2"), dps=16).summary()
+    s = Motion(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0=rate), dps=16).summary()
     p = (7 / 27, 0.5, 1 / 3)
 
     def up(t, y, *a):

@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 from _time_integration import integrate_motion
 
-from heundisk import Disk, PrecisionLossError
-from heundisk.motion import Motion, MotionState
+from heundisk import Disk, InitialState, PrecisionLossError
+from heundisk.motion import Motion
 
 # float64 and long-double results: `make test-portable` runs them under another CPU dispatch
 pytestmark = pytest.mark.float_sensitive
@@ -35,7 +35,7 @@ def _f(x: str) -> float:
 
 def _compare(state, periods, rtol, samples):
     disk, th, thd, b, v = state
-    mo = Motion(disk, MotionState(th, thd, b, v), dps=16)
+    mo = Motion(disk, InitialState(th, b, v, theta_dot0=thd), dps=16)
     s = mo.summary()
     assert s.kind == "nutation"
     T = float(s.period)
@@ -59,7 +59,7 @@ def test_the_comparison_sees_a_wrong_precession_advance():
     # break the quadrature motion once: a precession advance wrong by 1e-8 per period
     state = STATES[0]
     disk, th, thd, b, v = state
-    mo = Motion(disk, MotionState(th, thd, b, v), dps=16)
+    mo = Motion(disk, InitialState(th, b, v, theta_dot0=thd), dps=16)
     nut = mo.nutation()
     nut.delta_phi += mpmath.mpf("1e-8")
     T = float(mo.summary().period)
@@ -105,7 +105,7 @@ def _taylor_one_period(state, T, digits=40):
 @pytest.mark.parametrize("state", STATES[:2], ids=IDS[:2])
 def test_period_and_advances_at_30_digits_against_a_taylor_integration(state):
     disk, th, thd, b, v = state
-    s = Motion(disk, MotionState(th, thd, b, v), dps=32).summary()
+    s = Motion(disk, InitialState(th, b, v, theta_dot0=thd), dps=32).summary()
     y, y0 = _taylor_one_period(state, s.period)
     tol = mpmath.mpf(10) ** -30
     with mpmath.workdps(40):
@@ -129,7 +129,7 @@ def test_quadrature_refuses_to_guess_when_the_rules_disagree(monkeypatch):
     monkeypatch.setattr(quadrature, "_N_MAX", 32)  # too few nodes for 30 digits
     disk, th, thd, b, v = STATES[0]
     with pytest.raises(PrecisionLossError):
-        Motion(disk, MotionState(th, thd, b, v), dps=30).summary()
+        Motion(disk, InitialState(th, b, v, theta_dot0=thd), dps=30).summary()
 
 
 SWEEP = [
@@ -148,7 +148,7 @@ SWEEP = [
 @pytest.mark.parametrize("state", SWEEP)
 def test_sweep_of_ordinary_states_at_30_digits_against_scipy(state):
     disk, th, thd, b, v = state
-    mo = Motion(disk, MotionState(th, thd, b, v), dps=30)
+    mo = Motion(disk, InitialState(th, b, v, theta_dot0=thd), dps=30)
     s = mo.summary()
     assert s.kind == "nutation"
     T = float(s.period)

@@ -11,6 +11,7 @@ import pytest
 from heundisk import Disk
 from heundisk import steady as S
 from heundisk.errors import ParameterError
+from heundisk.units import Units
 
 THIN, TOY, HOOP = Disk.thin(), Disk.euler_toy(), Disk.hoop()
 
@@ -27,7 +28,7 @@ def test_upright_thin_disk_critical_spin_is_g_over_3r():
     with mpmath.workdps(60):
         assert _close(vc, 1 / mpmath.sqrt(3), 49)
     # in physical units: g/r = 9.81 / 0.012 = 817.5 s⁻² (a 24 mm coin)
-    vcs = S.critical_spin(THIN, g_over_r="817.5", dps=30)
+    vcs = S.critical_spin(THIN, units=Units.si(radius="0.012", g="9.81"), dps=30)
     with mpmath.workdps(40):
         assert _close(vcs, mpmath.sqrt(mpmath.mpf("817.5") / 3), 29)
 
@@ -156,8 +157,8 @@ def test_errors_name_the_parameter_and_the_tilt():
         S.from_v0(TOY, "1.2", "0.1")
     with pytest.raises(ParameterError, match="contact_radius"):
         S.from_circle(TOY, "1.2", -1)
-    with pytest.raises(ParameterError, match="g_over_r"):
-        S.from_b(TOY, "1.2", 1, g_over_r=0)
+    with pytest.raises(ParameterError, match=r"units must satisfy a heundisk\.units\.Units"):
+        S.from_b(TOY, "1.2", 1, units="SI")
     with pytest.raises(ParameterError, match="theta"):
         S.from_b(TOY, "2", 1)
 

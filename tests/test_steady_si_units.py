@@ -90,7 +90,7 @@ def test_json_meta_records_si_units(capsys):
 @pytest.mark.parametrize(
     "extra, option",
     [
-        (["--radius", R], "--g"),
+        (["--mass", "1"], "--radius"),
         (["--g", G], "--radius"),
         (["--radius", R, "--g", "0"], "--g"),
         (["--radius", R, "--g", G, "--g-over-r", "2"], "--g-over-r"),

@@ -3,6 +3,7 @@
 import csv
 import io
 import json
+from fractions import Fraction
 
 import mpmath
 import pytest
@@ -55,7 +56,6 @@ def test_forces_in_si_need_a_mass():
 @pytest.mark.parametrize(
     ("kwargs", "fragment"),
     [
-        ({"radius": R}, "g must satisfy given with radius"),
         ({"g": G}, "radius must satisfy given with g"),
         ({"mass": M}, "radius must satisfy given with mass"),
         ({"radius": "-1", "g": G}, "radius must satisfy radius > 0"),
@@ -65,6 +65,47 @@ def test_forces_in_si_need_a_mass():
 def test_bad_units(kwargs, fragment):
     with pytest.raises(ParameterError, match=fragment):
         Units(**kwargs)
+
+
+def test_a_radius_alone_means_standard_gravity():
+    # 9.80665 m/s^2 exactly (CGPM 1901), written here, not read from heundisk.units
+    assert Units(radius=R).g == Units(radius=R, g="9.80665").g == Fraction(980665, 100000)
+    assert Units.si(R).g_over_r == Fraction(980665, 100000) / Fraction(R)
+    assert Units().g_over_r == 1
+
+
+def test_a_basis_table_is_the_same_in_si(capsys):
+    # b1, b2 are dimensionless solutions of the linear Eq. (21): no factor in SI
+    grid = ["--theta", "30deg,1.2,pi/2", "--dps", "20", "--format", "json"]
+    for solution in ("regular", "log"):
+        assert main(["table", "--solution", solution, *grid]) == 0
+        plain = json.loads(capsys.readouterr().out)
+        assert main(["table", "--solution", solution, "--radius", R, "--g", G, *grid]) == 0
+        si = json.loads(capsys.readouterr().out)
+        assert si["rows"] == plain["rows"]
+        cols = si["meta"]["units"]["columns"]
+        assert (cols["theta"], cols["b"], cols["db_dtheta"], cols["v0"]) == ("rad", "1", "1", "1")
+        assert si["meta"]["units"]["system"] == "SI"
+
+
+def test_a_state_table_in_si_names_rad_per_s(capsys):
+    args = ["--theta0", "1.2", "--b0", "-2.5", "--v0", "30", "--theta", "1", "--format", "json"]
+    assert main(["table", "--radius", R, *args]) == 0
+    cols = json.loads(capsys.readouterr().out)["meta"]["units"]["columns"]
+    assert (cols["b"], cols["db_dtheta"], cols["v0"]) == ("rad/s", "rad/s", "rad/s")
+    assert main(["table", *args]) == 0
+    cols = json.loads(capsys.readouterr().out)["meta"]["units"]["columns"]
+    assert (cols["b"], cols["v0"]) == ("sqrt(g/r)", "sqrt(g/r)")
+
+
+def test_radius_alone_on_the_command_line_is_standard_gravity(capsys):
+    args = ["table", "--theta0", "1.2", "--b0", "-2.5", "--v0", "30", "--theta", "0.4"]
+    assert main([*args, "--radius", R]) == 0
+    alone = capsys.readouterr().out
+    assert main([*args, "--radius", R, "--g", "9.80665"]) == 0
+    assert capsys.readouterr().out == alone
+    assert main([*args, "--radius", R, "--format", "json"]) == 0
+    assert json.loads(capsys.readouterr().out)["meta"]["units"]["g_m_per_s2"] == "9.80665"
 
 
 def test_si_table_equals_the_dimensionless_table_converted_by_hand(capsys):
@@ -110,7 +151,6 @@ def test_json_meta_records_the_units(capsys):
 @pytest.mark.parametrize(
     ("args", "fragment"),
     [
-        (["--radius", R], "--g must satisfy given with --radius"),
         (["--g", G], "--radius must satisfy given with --g"),
         (["--mass", M], "--radius must satisfy given with --mass"),
         (["--radius", "0", "--g", G], "--radius must satisfy radius > 0"),

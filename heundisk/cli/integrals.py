@@ -16,8 +16,11 @@ from .options import (
     add_disk_options,
     add_output_options,
     add_state_options,
+    add_units_options,
+    as_option,
     disk_from_args,
     output_format,
+    units_from_args,
     write_output,
 )
 
@@ -45,14 +48,17 @@ def add(sub: argparse._SubParsersAction) -> None:
         "solution b = p b1 + q b2 through the state in the canonical basis (b1 -> 1 as "
         "theta -> 0, b2 ~ tan(theta/2)^-2). They are constant along the motion. Every digit "
         "printed is proven (ball arithmetic); an integral that is 0 or cancels below "
-        "10^-dps of its terms is an error, not a number. Dimensionless: r = g = M = 1.",
+        "10^-dps of its terms is an error, not a number. Dimensionless (r = g = M = 1) unless "
+        "--radius is given: then the rates in rad/s, p and q in rad/s, E in J with --mass "
+        "(J/kg without).",
     )
     add_disk_options(p)
     add_state_options(p, required=True)
     for action in p._actions:
         if action.dest == "g_over_r":
-            # the integrals are computed in sqrt(g/r) and M g r only
-            action.help = "g/r: only 1 (dimensionless) for now"
+            # the deprecated partial unit system is not offered here: --radius/--g are
+            action.help = "g/r: only 1 (dimensionless); give --radius (and --g) for SI"
+    add_units_options(p)
     p.add_argument("--dps", type=int, default=16, help="significant digits, all proven (16)")
     add_output_options(p, "csv (default), json, markdown; with --output, its extension")
     p.set_defaults(handler=run)
@@ -63,24 +69,28 @@ def run(args: argparse.Namespace) -> int:
     fmt = output_format(args, "csv")
     dps = check_dps(args.dps, "--dps")
     if args.g_over_r.strip() != "1":
-        raise ParameterError(
-            "--g-over-r", args.g_over_r, "1: the integrals are dimensionless (r = g = M = 1)"
-        )
+        raise ParameterError("--g-over-r", args.g_over_r, "1 (give --radius and --g for SI units)")
+    units = units_from_args(args)
     disk = disk_from_args(args)
 
     import flint
     import mpmath
 
     from ..integrability.integrals import integrals
+    from ..state import InitialState
 
-    state = (args.theta0, args.theta_dot0, args.b0, args.v0)
-    result = integrals(disk, state, dps=dps)
+    given = (args.theta0, args.theta_dot0, args.b0, args.v0)
+    try:
+        state = InitialState(args.theta0, args.b0, args.v0, theta_dot0=args.theta_dot0)
+    except ParameterError as exc:
+        raise as_option(exc) from None
+    result = integrals(disk, state, dps=dps, units=units)
     doc = result.to_dict()
     meta = {
         "version": __version__,
         "disk": disk.describe(),
-        "state": dict(zip(("theta0", "theta_dot0", "b0", "v0"), state, strict=True)),
-        "units": doc["units"],
+        "state": dict(zip(("theta0", "theta_dot0", "b0", "v0"), given, strict=True)),
+        "units": doc["units"] if not units.is_si else {**units.describe(), **doc["units"]},
         "method": "heun basis (b1, b2) and the Wronskian projection of the state, energy from "
         "the derived Lagrangian; ball arithmetic (heundisk.integrals)",
         "dps": dps,

@@ -20,8 +20,9 @@ from .options import (
     add_output_options,
     add_state_options,
     add_units_options,
+    as_option,
     disk_from_args,
-    g_over_r_from_args,
+    motion_units_from_args,
     output_format,
     units_from_args,
     write_output,
@@ -65,9 +66,10 @@ def add(sub: argparse._SubParsersAction) -> None:
         help="the motion of one state by quadratures: summary or time series",
         description="Energy, turning points, kind, nutation period, precession and spin advance, "
         "and the extremes of the contact force of one state (the summary); with --t, the "
-        "motion at those times. Dimensionless (r = g = M = 1) unless --g-over-r is given, or "
-        "SI with --radius and --g (rates in rad/s, times in s, lengths in m, energy in J and "
-        "forces in N with --mass; without --mass energy in J/kg and forces in M g).",
+        "motion at those times. Dimensionless (r = g = M = 1) unless SI with --radius "
+        "[--g, default standard gravity] (rates in rad/s, times in s, lengths in m, energy in J "
+        "and forces in N with --mass; without --mass energy in J/kg and forces in M g); "
+        "--g-over-r (deprecated) gives rates in the units in which g/r is its value.",
     )
     add_disk_options(p)
     add_state_options(p, required=True)
@@ -135,58 +137,22 @@ def parse_times(text: str) -> list:
 
 
 def motion_from_args(args: argparse.Namespace, units: Units | None = None):
-    """The :class:`~heundisk.motion.Motion` of the disk, the state and the units of `args`."""
-    from ..motion import Motion, MotionState
+    """The :class:`~heundisk.motion.Motion` of the disk, the state and the units of `args`.
+
+    `units` is ignored (the units are those of `args`: :func:`motion_units_from_args`); the
+    parameter is kept for callers.
+    """
+    from ..motion import Motion
+    from ..state import InitialState
 
     dps = check_dps(args.dps, "--dps")
-    units = units if units is not None else units_from_args(args)
-    G = g_over_r_from_args(args, units)
+    units = motion_units_from_args(args)
     disk = disk_from_args(args)
-    state = MotionState(args.theta0, args.theta_dot0, args.b0, args.v0)
-    return Motion(disk, state, g_over_r=G, dps=dps)
-
-
-# the kind of every output quantity (Units kinds; "energy" and "force" are special without mass)
-_SUMMARY_KINDS = {
-    "energy": "energy",
-    "contact_displacement_x1": "length",
-    "contact_displacement_x2": "length",
-    "normal_force_min": "force",
-    "rosette_centre_x1": "length",
-    "rosette_centre_x2": "length",
-    "rosette_radius": "length",
-    # a length per time whose time is already in the caller's units: rescaled as a length
-    "drift_velocity_x1": "length",
-    "drift_velocity_x2": "length",
-}
-_SERIES_KINDS = {"x1": "length", "x2": "length", "normal_force": "force"}
-
-
-def _si_value(x, kind: str, units, dps: int):
-    """`x` with lengths, energies and forces in SI (rates and times are already so).
-
-    See :func:`~heundisk.cli.options.g_over_r_from_args`. Metres; J (J/kg without --mass);
-    N (M g without --mass).
-    """
-    import mpmath
-
-    if x is None or not units.is_si:
-        return x
-    with mpmath.workdps(dps + 10):
-        r = mpmath.mpf(units.radius.numerator) / units.radius.denominator
-        g = mpmath.mpf(units.g.numerator) / units.g.denominator
-        m = (
-            None
-            if units.mass is None
-            else mpmath.mpf(units.mass.numerator) / units.mass.denominator
-        )
-        if kind == "length":
-            f = r
-        elif kind == "energy":  # computed in M r^2 s^-2 (g/r in s^-2)
-            f = r * r if m is None else m * r * r
-        else:  # force, computed in M g
-            f = 1 if m is None else m * g
-        return x * f
+    try:
+        state = InitialState(args.theta0, args.b0, args.v0, theta_dot0=args.theta_dot0)
+    except ParameterError as exc:
+        raise as_option(exc) from None
+    return Motion(disk, state, units=units, dps=dps)
 
 
 def _units_meta(units) -> object:
@@ -245,8 +211,8 @@ def _fmt(x, dps: int):
 def summary_dict(mo, units=None) -> dict:
     """The summary of a Motion as strings (``SUMMARY_KEYS``; None where undefined).
 
-    With SI `units` (the Motion built with g/r in s^-2), lengths, energy and forces are
-    rescaled to m, J (J/kg without a mass) and N (M g without a mass).
+    In the units of the Motion (``Motion(..., units=)``); `units` is not used (kept for
+    callers).
     """
     s = mo.summary()
     d = s.dps
@@ -278,11 +244,6 @@ def summary_dict(mo, units=None) -> dict:
         "drift_velocity_x1": None if s.drift_velocity is None else s.drift_velocity.real,
         "drift_velocity_x2": None if s.drift_velocity is None else s.drift_velocity.imag,
     }
-    if units is not None:
-        vals = {
-            k: _si_value(v, _SUMMARY_KINDS[k], units, d) if k in _SUMMARY_KINDS else v
-            for k, v in vals.items()
-        }
     out = {k: _fmt(vals[k], d) for k in SUMMARY_KEYS}
     # tilts read back as valid tilts (rounded toward the interior)
     planar = mo.disk.e == 0
@@ -300,9 +261,7 @@ def warn(mo, units=None, series=None) -> None:
     for text in mo.notes():
         print(f"heundisk: note: {text}", file=sys.stderr)
     if s.lifts_off:
-        nmin, unit = s.normal_force_min, "M g"
-        if units is not None and units.is_si and units.mass is not None:
-            nmin, unit = _si_value(nmin, "force", units, 6), "N"
+        nmin, unit = s.normal_force_min, mo.unit("normal_force")
         print(
             "heundisk: warning: the normal force becomes negative (min N = "
             f"{mpmath.nstr(nmin, 6)} {unit}): the disk would leave the table, "
@@ -361,9 +320,6 @@ def run(args: argparse.Namespace) -> int:
                 "event": "reaches_upright",
                 "event_time": json_cell(_fmt(series.event_time, mo.dps)),
             }
-        if units.is_si:
-            for c, kind in _SERIES_KINDS.items():
-                series.columns[c] = [_si_value(x, kind, units, mo.dps) for x in series.columns[c]]
         text = render(list(COLUMNS), [list(r) for r in series.rows()], fmt, meta)
     warn(mo, units, series)
     write_output(args, text)

@@ -10,9 +10,11 @@ reader, so that an option means the same thing on every command:
 - the disk (:func:`add_disk_options`, :func:`disk_from_args`): a preset or alpha/beta/e;
 - the solution of ``table`` and its kin (:func:`add_solution_options`,
   :func:`solution_from_args`): b1, b2 or an initial state θ0, b0, v0;
-- the state of a motion (:func:`add_state_options`): θ0, θ̇0, b0, v0 and ``--g-over-r``;
-- the units (:func:`add_units_options`, :func:`units_from_args`, :func:`g_over_r_from_args`):
-  ``--radius/--g/--mass``;
+- the state of a motion (:func:`add_state_options`): θ0, θ̇0, b0, v0 and ``--g-over-r``
+  (deprecated: ``--radius/--g``);
+- the units (:func:`add_units_options`, :func:`units_from_args`, :func:`motion_units_from_args`,
+  :func:`g_over_r_from_args`): ``--radius [--g] [--mass]``, on every command that computes
+  physics; ``--radius`` alone means standard gravity;
 - the output (:func:`add_output_options`, :func:`output_format`, :func:`write_output`):
   ``--format`` and ``--output``; the format of a file follows its extension unless ``--format``
   says otherwise, a conflict is a usage error (:func:`heundisk.output.format_for_output`), and a
@@ -54,6 +56,7 @@ __all__ = [
     "as_option",
     "disk_from_args",
     "g_over_r_from_args",
+    "motion_units_from_args",
     "output_format",
     "read_number",
     "solution_from_args",
@@ -272,15 +275,20 @@ def add_state_options(p: argparse.ArgumentParser, required: bool) -> None:
             default = MOTION_STATE_DEFAULTS[opt]
             g.add_argument(opt, default=default, help=f"{text} (default {default})")
     g.add_argument(
-        "--g-over-r", default="1", help="g/r in the units of the rates (default 1: dimensionless)"
+        "--g-over-r",
+        default="1",
+        help="g/r in the units of the rates (default 1: dimensionless); deprecated, "
+        "give --radius (and --g) for SI",
     )
 
 
 def add_units_options(p: argparse.ArgumentParser) -> None:
-    """Add ``--radius METRES --g M_PER_S2 [--mass KG]``: SI inputs and outputs when given.
+    """Add ``--radius METRES [--g M_PER_S2] [--mass KG]``: SI inputs and outputs when given.
 
-    Any subcommand may call this and read the result with :func:`units_from_args`, then convert
-    its inputs with ``Units.to_dimensionless`` and its outputs with ``Units.from_dimensionless``.
+    Every subcommand that computes physics calls this, reads the result with
+    :func:`units_from_args` and passes it as ``units=`` to the library, which reads the inputs
+    and gives the outputs in those units. ``--radius`` alone means g = 9.80665 m/s²
+    (standard gravity); ``--g`` or ``--mass`` without ``--radius`` is a usage error.
 
     Examples
     --------
@@ -290,12 +298,23 @@ def add_units_options(p: argparse.ArgumentParser) -> None:
     Fraction(1, 20)
     """
     g = p.add_argument_group(
-        "units (dimensionless, r = g = M = 1, unless --radius and --g are given: then SI, "
-        "rates in rad/s, times in s, lengths in m, forces in N; tilts in rad or 85deg)"
+        "units (dimensionless, r = g = M = 1, unless --radius is given: then SI, "
+        "rates in rad/s, times in s, lengths in m, energies in J and forces in N with --mass; "
+        "tilts in rad or 85deg)"
     )
-    g.add_argument("--radius", default=None, metavar="METRES", help="rim radius r in m")
-    g.add_argument("--g", default=None, metavar="M_PER_S2", help="gravity in m/s^2 (9.80665)")
-    g.add_argument("--mass", default=None, metavar="KG", help="mass in kg (for forces in N)")
+    g.add_argument("--radius", default=None, metavar="METRES", help="rim radius r in m: SI units")
+    g.add_argument(
+        "--g",
+        default=None,
+        metavar="M_PER_S2",
+        help="gravity in m/s^2, with --radius (without it: standard gravity, 9.80665)",
+    )
+    g.add_argument(
+        "--mass",
+        default=None,
+        metavar="KG",
+        help="mass in kg, with --radius (energies in J, forces in N; without it J/kg and M g)",
+    )
 
 
 def units_from_args(args: argparse.Namespace) -> Units:
@@ -307,15 +326,17 @@ def units_from_args(args: argparse.Namespace) -> Units:
     --------
     >>> units_from_args(argparse.Namespace(radius="0.05", g="9.8", mass=None)).is_si
     True
+    >>> units_from_args(argparse.Namespace(radius="0.05", g=None, mass=None)).g  # standard
+    Fraction(196133, 20000)
     >>> units_from_args(argparse.Namespace()).is_si
     False
     """
     radius, g, mass = (getattr(args, k, None) for k in ("radius", "g", "mass"))
-    if (radius is None) != (g is None):
-        missing, given = ("--g", "--radius") if g is None else ("--radius", "--g")
-        raise ParameterError(missing, "nothing", f"given with {given} (SI units need both)")
-    if mass is not None and radius is None:
-        raise ParameterError("--radius", "nothing", "given with --mass, and --g: SI units")
+    for opt, value in (("--g", g), ("--mass", mass)):
+        if value is not None and radius is None:
+            raise ParameterError(
+                "--radius", "nothing", f"given with {opt} (SI units: --radius [--g] [--mass])"
+            )
     try:
         return Units(radius=radius, g=g, mass=mass)
     except ParameterError as exc:
@@ -347,6 +368,24 @@ def g_over_r_from_args(args: argparse.Namespace, units: Units) -> Fraction:
     if G <= 0:
         raise ParameterError("--g-over-r", args.g_over_r, "g/r > 0")
     return G
+
+
+def motion_units_from_args(args: argparse.Namespace) -> Units:
+    """The units of ``--radius/--g/--mass``, or of the deprecated ``--g-over-r``.
+
+    ``--g-over-r G`` (rates in the units in which g/r = G, lengths in r, forces in M g) is the
+    computation of ``Units(radius=1, g=G)``; it is refused together with ``--radius``.
+
+    Examples
+    --------
+    >>> motion_units_from_args(argparse.Namespace(g_over_r="4")).g_over_r
+    Fraction(4, 1)
+    """
+    units = units_from_args(args)
+    G = g_over_r_from_args(args, units)
+    if units.is_si or G == 1:
+        return units
+    return Units(radius=1, g=G)
 
 
 def add_output_options(p: argparse.ArgumentParser, format_help: str) -> None:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Sequence
 
 from .. import __version__
 from ..core.numbers import check_dps, to_fraction
@@ -17,7 +18,7 @@ from .options import (
     add_disk_options,
     add_units_options,
     disk_from_args,
-    g_over_r_from_args,
+    motion_units_from_args,
     units_from_args,
 )
 
@@ -80,8 +81,13 @@ def add(sub: argparse._SubParsersAction) -> None:
         default=None,
         help="with --bifurcation: steady motions per curve, in [2, 10000] (24)",
     )
-    p.add_argument("--g-over-r", dest="g_over_r", default="1", help="g/r (default 1)")
-    add_units_options(p)  # --radius/--g: rates in rad/s, omega2 in 1/s^2, radii in m
+    p.add_argument(
+        "--g-over-r",
+        dest="g_over_r",
+        default="1",
+        help="g/r (default 1); deprecated, give --radius (and --g) for SI",
+    )
+    add_units_options(p)  # --radius [--g]: rates in rad/s, omega2 in 1/s^2, radii in m
     p.add_argument("--dps", type=int, default=16, help="significant digits, all correct (16)")
     p.add_argument("--format", choices=FORMATS, default="csv", help="csv (default), json, markdown")
     p.set_defaults(handler=run)
@@ -94,25 +100,6 @@ def _si_units_meta(units) -> dict[str, object]:
     return d
 
 
-def _si_radii(motions_hi, units, dps: int) -> list[tuple[str, str]]:
-    """contact_radius, cm_radius in metres, rounded once to dps digits.
-
-    The radii (in r) are proven to dps + 5 digits; times the exact radius r, then rounded.
-    """
-    import mpmath
-
-    r = units.radius
-    out = []
-    for m in motions_hi:
-        cells = []
-        for x in (m.contact_radius, m.cm_radius):
-            with mpmath.workdps(dps + 10):
-                y = x * mpmath.mpf(r.numerator) / r.denominator
-            cells.append("inf" if mpmath.isinf(y) else mpmath.nstr(y, dps))
-        out.append((cells[0], cells[1]))
-    return out
-
-
 def run(args: argparse.Namespace) -> int:
     """Print the steady motions of `args` (or the critical spin of straight rolling)."""
     import flint
@@ -123,9 +110,9 @@ def run(args: argparse.Namespace) -> int:
     dps = check_dps(args.dps, "--dps")
     units = units_from_args(args)
     disk = disk_from_args(args)
-    # the closed forms are homogeneous: with g/r in s^-2 the rates are in rad/s and omega2 in
-    # s^-2; only lengths need a factor (r)
-    G = g_over_r_from_args(args, units)
+    # the units of the library calls: SI, or (deprecated) --g-over-r as Units(radius=1, g=G)
+    calc = motion_units_from_args(args)
+    G = calc.g_over_r
     meta = {
         "version": __version__,
         "disk": disk.describe(),
@@ -147,7 +134,7 @@ def run(args: argparse.Namespace) -> int:
                 "--theta", args.theta, "not given with --critical (the tilt is tan theta = 2/e)"
             )
         theta = steady.straight_rolling_tilt(disk, dps=dps)
-        vc = steady.critical_spin(disk, g_over_r=G, dps=dps)
+        vc = steady.critical_spin(disk, units=calc, dps=dps)
         cells = [format_tilt(theta, dps, disk.e == 0), mpmath.nstr(vc, dps)]
         sys.stdout.write(render(["theta", "v0_critical"], [cells], args.format, meta))
         return 0
@@ -155,24 +142,19 @@ def run(args: argparse.Namespace) -> int:
         raise ParameterError("--theta", "nothing", "given (a tilt in (0, pi/2]) unless --critical")
     steady.read_tilt(disk, args.theta, 20, "--theta")  # the one-line range error first
     circle = args.circle_radius
-    if circle is not None and units.radius is not None:  # SI
-        q = to_fraction(circle, "--circle-radius") / units.radius  # metres -> r, exactly
-        circle = f"{q.numerator}/{q.denominator}"
+    if circle is not None:
+        circle = to_fraction(circle, "--circle-radius")  # in m with --radius
 
-    def find(n: int):
-        if args.b is not None:
-            return [steady.from_b(disk, args.theta, args.b, g_over_r=G, dps=n)]
-        if args.v0 is not None:
-            return steady.from_v0(disk, args.theta, args.v0, g_over_r=G, dps=n)
-        return steady.from_circle(disk, args.theta, circle, g_over_r=G, dps=n)
-
-    motions = find(dps)
+    motions: Sequence[steady.SteadyMotion]
+    if args.b is not None:
+        motions = [steady.from_b(disk, args.theta, args.b, units=calc, dps=dps)]
+    elif args.v0 is not None:
+        motions = steady.from_v0(disk, args.theta, args.v0, units=calc, dps=dps)
+    else:
+        motions = steady.from_circle(disk, args.theta, circle, units=calc, dps=dps)
     rows = [m.cells() for m in motions]
     for m, row in zip(motions, rows, strict=True):
         row[0] = format_tilt(m.theta, dps, disk.e == 0)  # reads back as a valid tilt
-    if units.is_si:
-        radii = _si_radii(find(dps + 5), units, dps)
-        rows = [row[:5] + list(rc) for row, rc in zip(rows, radii, strict=True)]
     meta["null"] = "contact_radius, cm_radius: infinite (straight rolling, b = 0)"
     if disk.e != 0 and read(args.theta, "--theta", planar=False) == HALF_PI:
         # a thick disk upright stands on both rims: the closed forms are the one-rim model's

@@ -1,6 +1,9 @@
 """``heundisk table``: b(θ), db/dθ and v0(θ) of one solution on a grid of tilts.
 
-Also the conversions of a state and of a table to SI units, which ``plot table`` shares.
+In SI (``--radius``) a state's rates are read in rad/s and the particular solution's b, db/dθ
+and v0 come out in rad/s, from the same numbers (``solve(..., units=)``: the system in θ is
+linear, homogeneous and free of g); a basis table (b1, b2) is dimensionless in every system.
+``meta.units`` says so column by column.
 """
 
 from __future__ import annotations
@@ -10,7 +13,7 @@ import sys
 from typing import TYPE_CHECKING, Any
 
 from .. import __version__
-from ..core.numbers import check_dps, to_fraction
+from ..core.numbers import check_dps
 from ..grid import parse_grid
 from ..methods import BALL_METHODS
 from ..output import render
@@ -80,7 +83,7 @@ def run(args: argparse.Namespace) -> int:
     fmt = output_format(args, "csv")
     units = units_from_args(args)
     disk = disk_from_args(args)
-    solution = si_state(solution_from_args(args), units, dps)
+    solution = solution_from_args(args)
     thetas = parse_grid(args.theta, dps + 10, planar=disk.e == 0)
     text, ok = table_text(disk, solution, thetas, args.method, dps, fmt, units, args.errors)
     write_output(args, text)
@@ -104,37 +107,17 @@ def _progress(total: int):
 
 
 def si_state(solution: str | InitialState, units: Units, dps: int) -> str | InitialState:
-    """A state given in SI (b0, v0 in rad/s), in the dimensionless convention."""
-    if isinstance(solution, str) or not units.is_si:
-        return solution
-    from ..solving.front import InitialState
+    """The solution as given: a state in SI needs no conversion (kept for ``plot table``).
 
-    # exact binary values of the converted rates, 30 digits beyond what is printed
-    b0, v0 = (
-        to_fraction(units.to_dimensionless(x, "rate", dps + 30), n)
-        for x, n in ((solution.b0, "b0"), (solution.v0, "v0"))
-    )
-    return InitialState(solution.theta0, b0, v0)
+    The system in θ is linear, homogeneous and free of g: a state in rad/s has its b(θ),
+    db/dθ, v0(θ) in rad/s. Pass ``units=`` to :func:`heundisk.solve` instead.
+    """
+    return solution
 
 
 def to_units(table: Table, units: Units, dps: int) -> Table:
-    """b, db/dθ and v0 of `table` in `units` (rates; db/dθ is a rate per radian), in place."""
-    if not units.is_si:
-        return table
-    import mpmath
-
-    work = dps + 20
-    f = units.factor("rate", work)
-    with mpmath.workdps(work):
-        slack = mpmath.mpf(10) ** (2 - work)  # the rounding of f and of the products
-        for col in ("b", "db_dtheta", "v0"):
-            values = getattr(table, col)
-            if col in table.errors:  # the error bounds in the same units
-                table.errors[col] = [
-                    e * abs(f) + abs(x * f) * slack
-                    for e, x in zip(table.errors[col], values, strict=True)
-                ]
-            setattr(table, col, [x * f for x in values])
+    """`table` labelled with `units` (no factor: see :func:`si_state`), in place."""
+    table.units = units
     return table
 
 
@@ -160,12 +143,19 @@ def table_text(
             parts = []
             for i in range(0, len(thetas), chunk):
                 parts.append(
-                    solve(disk, thetas[i : i + chunk], solution=solution, method=m, dps=dps)
+                    solve(
+                        disk,
+                        thetas[i : i + chunk],
+                        solution=solution,
+                        method=m,
+                        dps=dps,
+                        units=units,
+                    )
                 )
                 bar.update(len(thetas[i : i + chunk]))
             for part in parts[1:]:
                 parts[0].extend(part)
-            tables[m] = to_units(parts[0], units, dps)
+            tables[m] = parts[0]
     first = tables[methods[0]]
     columns = ["theta", "b", "db_dtheta", "v0"]
     # Table.rows() rounds every tilt toward the interior at the domain's end (format_tilt):
@@ -191,19 +181,27 @@ def table_text(
     if errors:
         # the bounds are those of the first method's values, the ones printed
         meta["error_bounds"] = first.guarantee
-    meta["units"] = units.describe()
+    meta["units"] = {**units.describe(), "columns": _column_units(first)}
     if units.is_si and not isinstance(solution, str):
-        meta["solution"] = {"initial_state": _state_in_units(solution, units, dps)}
+        meta["solution"] = {"initial_state": _state_in_units(solution, units)}
     return render(columns, rows, fmt, meta), ok
 
 
-def _state_in_units(solution, units: Units, dps: int) -> dict[str, str]:
-    import mpmath
+def _column_units(table: Table) -> dict[str, str]:
+    """The unit of every column; b1, b2 (a basis table) are dimensionless in every system."""
+    out = {c: table.unit(c) for c in ("theta", "b", "db_dtheta", "v0")}
+    if isinstance(table.solution, str):
+        out["note"] = (
+            "b1, b2 are dimensionless solutions of the linear Eq. (21) in every unit system; "
+            "a particular solution p b1 + q b2 has p, q in the units of the rates"
+        )
+    return out
 
+
+def _state_in_units(solution, units: Units) -> dict[str, str]:
     out = solution.describe()
     for key in ("b0", "v0"):
-        value = units.from_dimensionless(getattr(solution, key), "rate", dps + 10)
-        out[key] = mpmath.nstr(value, dps) + " rad/s"
+        out[key] = f"{out[key]} {units.unit('rate')}"
     return out
 
 

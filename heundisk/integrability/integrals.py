@@ -252,8 +252,8 @@ def integrals(disk: Disk, state: object, dps: int = 30, *, units: Units | None =
                 mids = [+arb_to_mpf(z) for z in balls]
             return Integrals(mids[0], mids[1], mids[2], balls, dps, names)
         work += int(min(max(short), 2 * work)) + 10
-    names = [n for n, z in zip(("energy", "p", "q"), balls, strict=True) if digits_of(z) < need]
+    short_of = [n for n, z in zip(("energy", "p", "q"), balls, strict=True) if digits_of(z) < need]
     raise PrecisionLossError(
-        f"{', '.join(names)} of this state not resolved to {dps} digits (the integral is 0 or "
+        f"{', '.join(short_of)} of this state not resolved to {dps} digits (the integral is 0 or "
         f"cancels to below 10^-{dps} of its terms)"
     )

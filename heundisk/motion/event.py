@@ -409,7 +409,8 @@ def event_path(pot: EffectivePotential, tp: TurningPoints, dps: int) -> EventPat
     >>> from heundisk import Disk
     >>> from heundisk import InitialState
     >>> from heundisk.motion.turning_points import turning_points
-    >>> pot = EffectivePotential(Disk.euler_toy(), InitialState("1.0", "1", "-2", theta_dot0="-0.6"))
+    >>> state = InitialState("1.0", "1", "-2", theta_dot0="-0.6")
+    >>> pot = EffectivePotential(Disk.euler_toy(), state)
     >>> tp = turning_points(pot, digits=52)
     >>> path = event_path(pot, tp, 16)
     >>> tp.kind, path.sigma0 < 0, mpmath.nstr(path.duration, 10)

@@ -35,7 +35,15 @@ from .quadrature import Nutation, _bounce, nutation, time_to_end
 from .series import horner_np
 from .turning_points import turning_points
 
-__all__ = ["COLUMNS", "RATES", "SUMMARY_COLUMNS", "Motion", "MotionSummary", "TimeSeries"]
+__all__ = [
+    "COLUMNS",
+    "OUTPUT_KINDS",
+    "RATES",
+    "SUMMARY_COLUMNS",
+    "Motion",
+    "MotionSummary",
+    "TimeSeries",
+]
 
 COLUMNS = ("t", "theta", "theta_dot", "phi", "psi", "x1", "x2", "normal_force")
 RATES = ("phi_dot", "psi_dot")
@@ -69,6 +77,31 @@ SUMMARY_COLUMNS = (
     "drift_velocity_x2",
 )
 """The columns of a :class:`MotionSummary` (those of ``heundisk motion``'s summary)."""
+
+#: The kind (:data:`heundisk.units.KINDS`) of every output of :meth:`Motion.summary` and
+#: :meth:`Motion.at` that is not an angle or a pure number.
+OUTPUT_KINDS = {
+    "energy": "energy",
+    "period": "time",
+    "time_to_theta_min": "time",
+    "time_to_theta_max": "time",
+    "time_to_end": "time",
+    "time_to_flat": "time",
+    "event_time": "time",
+    "t": "time",
+    "contact_displacement": "length",
+    "rosette_centre": "length",
+    "rosette_radius": "length",
+    "drift_velocity": "velocity",
+    "mean_precession": "rate",
+    "x1": "length",
+    "x2": "length",
+    "normal_force": "force",
+    "normal_force_min": "force",
+    "theta_dot": "rate",
+    "phi_dot": "rate",
+    "psi_dot": "rate",
+}
 
 
 def _part(name: str, imag: bool) -> property:
@@ -347,27 +380,6 @@ class Motion:
     def _work(self) -> int:
         return self.dps + 5
 
-    #: The kind (:data:`heundisk.units.KINDS`) of every output of :meth:`summary` and :meth:`at`
-    #: that is not an angle or a pure number.
-    KINDS = {
-        "energy": "energy",
-        "period": "time",
-        "time_to_theta_min": "time",
-        "time_to_theta_max": "time",
-        "time_to_end": "time",
-        "time_to_flat": "time",
-        "event_time": "time",
-        "t": "time",
-        "contact_displacement": "length",
-        "x1": "length",
-        "x2": "length",
-        "normal_force": "force",
-        "normal_force_min": "force",
-        "theta_dot": "rate",
-        "phi_dot": "rate",
-        "psi_dot": "rate",
-    }
-
     def unit(self, name: str) -> str:
         """The unit of the output `name` (a field of the summary or a column of the series).
 
@@ -379,9 +391,10 @@ class Motion:
         >>> mo.unit("period"), mo.unit("energy"), mo.unit("normal_force"), mo.unit("theta")
         ('s', 'J/kg', 'M g', 'rad')
         """
-        kind = self.KINDS.get(name)
+        kind = OUTPUT_KINDS.get(name)
         if kind is None:
-            return "1" if name in ("friction_ratio_max", "lifts_off", "kind") else "rad"
+            pure = ("friction_ratio_max", "lifts_off", "kind", "resonant")
+            return "1" if name in pure or name.startswith("rotation_number") else "rad"
         return self.units.unit(self.units.resolve(kind))
 
     def _scale(self, kind: str, work: int) -> mpmath.mpf:
@@ -513,13 +526,22 @@ class Motion:
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
             # lengths, energies and forces in the caller's units (rates and times are so by g/r)
             L, F = self._scale("length", dps + 10), self._scale("force", dps + 10)
-            if out["contact_displacement"] is not None:
-                out["contact_displacement"] *= L
+            for key in ("contact_displacement", "rosette_centre", "rosette_radius"):
+                if out[key] is not None:
+                    out[key] *= L
+            if out["drift_velocity"] is not None:  # a length per time already in those units
+                out["drift_velocity"] *= L
             if out["normal_force_min"] is not None:
                 out["normal_force_min"] *= F
             errors = {
                 k: v
-                * (L if k == "displacement" else F if k == "normal_force_min" else 1)
+                * (
+                    L
+                    if k in ("displacement", "rosette_centre")
+                    else F
+                    if k == "normal_force_min"
+                    else 1
+                )
                 / (s if k == "period" else 1)
                 for k, v in errors.items()
             }
@@ -594,7 +616,7 @@ class Motion:
                     "too close to a multiple of 2 pi)"
                 )
             extra = int(mpmath.ceil(mpmath.log10(r.error / wanted))) + 2
-            finer = Motion(self.disk, self.state, g_over_r=self.pot.g_over_r, dps=dps + extra)
+            finer = Motion(self.disk, self.state, units=self.units, dps=dps + extra)
             refined = finer.nutation()
             if refined is None:
                 raise PrecisionLossError("the refined quadratures are not a nutation")

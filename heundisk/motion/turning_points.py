@@ -147,7 +147,8 @@ def turning_points(pot: EffectivePotential, *, digits: int) -> TurningPoints:
     --------
     >>> from heundisk import Disk
     >>> from heundisk import InitialState
-    >>> pot = EffectivePotential(Disk.euler_toy(), InitialState("1.0", "-1/3", "-2", theta_dot0="-0.3"))
+    >>> state = InitialState("1.0", "-1/3", "-2", theta_dot0="-0.3")
+    >>> pot = EffectivePotential(Disk.euler_toy(), state)
     >>> tp = turning_points(pot, digits=30)
     >>> tp.kind, tp.theta_min < 1 < tp.theta_max
     ('nutation', True)

@@ -76,6 +76,7 @@ from ..tilt import (
     tilt_at,
     tilts_at,
 )
+from ..units import Units, check_units
 from .enclosure import heun_matrix, reflection, shift, shift_matrix, state_matrix
 from .table import Float64Table, Table, make_table
 
@@ -297,6 +298,7 @@ def solve(
     solution: str | InitialState = ...,
     method: MethodName = ...,
     dps: int = ...,
+    units: Units | None = ...,
 ) -> Table: ...
 
 
@@ -308,6 +310,7 @@ def solve(
     solution: str | InitialState = ...,
     method: MethodName = ...,
     dps: None,
+    units: Units | None = ...,
 ) -> Float64Table: ...
 
 
@@ -330,6 +333,7 @@ def solve(
     solution: str | InitialState = "regular",
     method: MethodName = "heun",
     dps: int | None = 16,
+    units: Units | None = None,
 ) -> Table | Float64Table:
     """Evaluate a solution of Eq. (21) and its spin v0 on a grid of tilts.
 
@@ -353,6 +357,11 @@ def solve(
     dps : int or None
         Significant digits wanted in every value; None for the float64 path (numpy arrays,
         :mod:`heundisk.methods.float64`).
+    units : Units, optional
+        The units of the state's rates b0, v0 and of the values (default dimensionless). A
+        particular solution's b, db/dθ and v0 are rates: in SI, rad/s in and out (the system in
+        θ is linear, homogeneous and free of g, so no factor is applied). The basis solutions
+        b1, b2 are dimensionless in every system. ``table.unit(column)`` names each unit.
 
     Returns
     -------
@@ -384,9 +393,18 @@ def solve(
     >>> b = solve(Disk.thin(), ["2.5"], method="hypergeometric", dps=20).b[0]
     >>> abs(a - b) < abs(a) * 1e-19
     True
+
+    In SI a state's rates are in rad/s, and so are b and v0 (a basis table is dimensionless):
+
+    >>> from heundisk.units import Units
+    >>> state = InitialState("85deg", b0="-2.5", v0="30")  # rad/s
+    >>> t = solve(Disk.euler_toy(), ["30deg"], solution=state, units=Units.si("0.0381"), dps=12)
+    >>> t.rows()[0][1], t.unit("b")
+    ('-227.217199683', 'rad/s')
     """
+    units = check_units(units)
     if dps is None:  # the float64 path: numpy arrays (heundisk.methods.float64)
-        return _solve_float64(disk, thetas, solution, method)
+        return _solve_float64(disk, thetas, solution, method, units)
     thetas = as_tilts(thetas)
     check_dps(dps)
     m = get_method(method)
@@ -485,7 +503,7 @@ def solve(
             f"could not certify {dps} digits of b, db/dtheta and v0 at {_where(thetas, failed)} "
             f"with the {method} method: {reason}"
         ) from None
-    return make_table(disk, solution, m, dps, done)
+    return make_table(disk, solution, m, dps, done, units)
 
 
 def _where(thetas: list, failed: list[int]) -> str:
@@ -497,7 +515,9 @@ def _where(thetas: list, failed: list[int]) -> str:
     return f"{tilt} = {shown}{more}"
 
 
-def _solve_float64(disk: Disk, thetas: object, solution, method: MethodName) -> Float64Table:
+def _solve_float64(
+    disk: Disk, thetas: object, solution, method: MethodName, units: Units
+) -> Float64Table:
     """``solve(..., dps=None)``: the method's float64 evaluation (its ``float64_method``)."""
     m = get_method(method)
     if m.precision != "float64":
@@ -507,7 +527,9 @@ def _solve_float64(disk: Disk, thetas: object, solution, method: MethodName) -> 
             raise ParameterError("method", repr(method), f"{allowed} with dps=None (float64)")
         m = get_method(m.float64_method)
     th, b, db, v0 = m.float64(disk, thetas, solution)
-    return Float64Table(disk, solution, th, b, db, v0, method=method, guarantee=m.guarantee)
+    return Float64Table(
+        disk, solution, th, b, db, v0, method=method, guarantee=m.guarantee, units=units
+    )
 
 
 def _check_domain(m: Method, disk: Disk, thetas: list, solution) -> None:

@@ -18,17 +18,19 @@ from mpmath.libmp import dps_to_prec, from_man_exp
 
 from ..core.balls import mid_and_error
 from ..core.numbers import decimal_string
+from ..errors import ParameterError
 from ..parameters import Disk
 from ..results import Rows, rows_text, units_description
 from ..state import InitialState
 from ..tilt import format_tilt
+from ..units import Units
 
 if TYPE_CHECKING:  # numpy only for annotations: the ball path never imports it
     import numpy as np
 
     from ..methods import Method
 
-__all__ = ["COLUMNS", "Float64Table", "Table"]
+__all__ = ["COLUMNS", "Float64Table", "Table", "column_unit"]
 
 COLUMNS = ("b", "db_dtheta", "v0")
 
@@ -103,6 +105,12 @@ class Table(_SolveResult):
     backends: dict[str, str] = field(default_factory=dict)
     guarantee: str = "estimated"
     errors: MutableMapping[str, list[mpmath.mpf]] = field(default_factory=dict)
+    units: Units = field(default_factory=Units)
+    """The units of the state and of the values (:func:`column_unit` names each column's)."""
+
+    def unit(self, column: str) -> str:
+        """The unit of `column`: see :func:`column_unit`."""
+        return column_unit(self.solution, self.units, column)
 
     def _row_text(self, i: int) -> tuple[str, ...]:
         n, planar = self.dps, self.disk.e == 0
@@ -192,6 +200,11 @@ class Float64Table(_SolveResult):
     method: str = "heun"
     dps: None = None
     guarantee: str = "estimated"
+    units: Units = field(default_factory=Units)
+
+    def unit(self, column: str) -> str:
+        """The unit of `column`: see :func:`column_unit`."""
+        return column_unit(self.solution, self.units, column)
 
     def __len__(self) -> int:
         return int(self.theta.size)
@@ -256,7 +269,31 @@ class _ErrorBounds(MutableMapping):
         return (dict, (dict(self._formed()),))
 
 
-def make_table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
+def column_unit(solution: object, units: Units, column: str) -> str:
+    """The unit of a column of a table of `solution` in `units`.
+
+    ``theta`` is in rad. The basis solutions b1, b2 (``"regular"``, ``"log"``) are
+    dimensionless, in every system: their b, db/dθ and v0 columns have the unit ``"1"``. A
+    particular solution's b, db/dθ (per radian) and v0 are rates, in the rate unit of `units`
+    (rad/s in SI; :mod:`heundisk.units` says why no factor is applied).
+
+    Examples
+    --------
+    >>> from heundisk import InitialState
+    >>> si = Units.si(radius="0.0381")
+    >>> column_unit("regular", si, "b"), column_unit(InitialState(1, 1, 1), si, "v0")
+    ('1', 'rad/s')
+    """
+    if column == "theta":
+        return "rad"
+    if column not in COLUMNS:
+        raise ParameterError("column", repr(column), "one of theta, " + ", ".join(COLUMNS))
+    return "1" if isinstance(solution, str) else units.unit("rate")
+
+
+def make_table(
+    disk: Disk, solution, m: Method, dps: int, done: list, units: Units | None = None
+) -> Table:
     make = mpmath.mp.make_mpf
     cols: dict[str, list] = {c: [] for c in ("theta", *COLUMNS)}
     b, db, v0 = cols["b"], cols["db_dtheta"], cols["v0"]
@@ -286,4 +323,5 @@ def make_table(disk: Disk, solution, m: Method, dps: int, done: list) -> Table:
         backends=versions,
         guarantee=m.guarantee,
         errors=_ErrorBounds([balls for _t, balls, _w in done], precs),
+        units=units or Units(),
     )

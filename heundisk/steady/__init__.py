@@ -610,7 +610,13 @@ def from_v0(
 
 
 def from_circle(
-    disk: Disk, theta: object, contact_radius: object, *, g_over_r: object = 1, dps: int = 30
+    disk: Disk,
+    theta: object,
+    contact_radius: object,
+    *,
+    units: Units | None = None,
+    dps: int = 30,
+    g_over_r: object = None,
 ) -> SteadyMotions:
     r"""The steady motions at tilt θ whose contact point runs on a circle of the given radius.
 
