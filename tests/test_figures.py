@@ -118,7 +118,7 @@ def test_plot_table_labels_rates_in_si(tmp_path):
     [
         (["--solution", "both"], "--solution must satisfy regular, log or regular,log"),
         (["--out", "t.gif"], "--out must satisfy a file name ending in .png, .pdf or .svg"),
-        (["--radius", "0.03"], "--g must satisfy given with --radius"),
+        (["--g", "9.8"], "--radius must satisfy given with --g"),
         (["--disk", "penny"], "disk must satisfy one of"),
     ],
 )
