@@ -557,6 +557,9 @@ def from_v0(
 
     Zero, one or two circles; at the straight-rolling tilt (C = 0) one root is b = 0.
 
+    ``units`` (the units of the inputs and results, dimensionless by default), ``dps`` and the
+    deprecated ``g_over_r`` are as in :func:`from_b`.
+
     Raises
     ------
     NoSteadyMotionError
@@ -623,6 +626,9 @@ def from_circle(
     With v0 = σ R b (σ = ±1: the circle's centre on either side of the contact point), the
     steady condition gives :math:`b^2 = -C G/(A + σ B R)`; each admissible σ gives two motions,
     b and -b (the same motion run backwards).
+
+    ``units`` (the units of the inputs and results, dimensionless by default), ``dps`` and the
+    deprecated ``g_over_r`` are as in :func:`from_b`.
 
     Parameters
     ----------
@@ -699,6 +705,9 @@ def straight_rolling(
 ) -> SteadyMotion:
     """The straight rolling (b = 0) with spin v0 at the tilt of :func:`straight_rolling_tilt`.
 
+    ``units`` (the units of the inputs and results, dimensionless by default), ``dps`` and the
+    deprecated ``g_over_r`` are as in :func:`from_b`.
+
     Examples
     --------
     >>> from heundisk import Disk
@@ -731,6 +740,9 @@ def critical_spin(
     :math:`\alpha g/(\beta(\beta+1) r)` for the planar disk. Evaluated here from the generated
     form at the tilt tan θ = 2/e, in balls.
 
+    ``units`` (the units of the inputs and results, dimensionless by default), ``dps`` and the
+    deprecated ``g_over_r`` are as in :func:`from_b`.
+
     Examples
     --------
     >>> from heundisk import Disk
@@ -754,6 +766,9 @@ def centre_of_mass_at_rest(
 
     For e = 0 this is :math:`b^2 = g/(\alpha r\sin\theta)`, v0 = -b cos θ (Moffatt's law for the
     thin disk, α = 1/4).
+
+    ``units`` (the units of the inputs and results, dimensionless by default), ``dps`` and the
+    deprecated ``g_over_r`` are as in :func:`from_b`.
 
     Examples
     --------
@@ -790,6 +805,9 @@ def stability_boundary(
     (:func:`heundisk.equations.steady.stability_polynomial`); its positive roots in b² give the
     boundary. ω² is even in b, so -b is on the boundary too. At the straight-rolling tilt the
     list starts with b = 0: the boundary meets the θ axis there (the critical spin).
+
+    ``units`` (the units of the inputs and results, dimensionless by default), ``dps`` and the
+    deprecated ``g_over_r`` are as in :func:`from_b`.
 
     Examples
     --------
