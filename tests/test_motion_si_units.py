@@ -79,6 +79,16 @@ def test_si_summary_equals_the_dimensionless_summary_converted_by_hand(capsys):
         "time_to_theta_max": f["time"],
         "contact_displacement_x1": f["length"],
         "contact_displacement_x2": f["length"],
+        # the rosette (issue 22): Δφ/T a rate, the centre and radius lengths, the drift a
+        # velocity (0 off resonance)
+        "mean_precession": 1 / f["time"],
+        "rotation_number_phi": 1,
+        "rotation_number_psi": 1,
+        "rosette_centre_x1": f["length"],
+        "rosette_centre_x2": f["length"],
+        "rosette_radius": f["length"],
+        "drift_velocity_x1": f["length"] / f["time"],
+        "drift_velocity_x2": f["length"] / f["time"],
     }
     with mpmath.workdps(40):
         for key, factor in scale.items():
