@@ -133,6 +133,13 @@ class SteadyMotion(Record):
     dps: int
     units: Units = field(default_factory=Units)
 
+    def _repr_fields(self) -> dict[str, object]:
+        # the units only when they are not the default (dimensionless)
+        out = dict(super()._repr_fields())
+        if not self.units.is_si:
+            out.pop("units", None)
+        return out
+
     def unit(self, name: str) -> str:
         """The unit of the attribute `name` in :attr:`units`.
 
