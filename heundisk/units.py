@@ -191,6 +191,15 @@ class Units:
             return {"energy": "specific_energy", "force": "force_per_weight"}.get(kind, kind)
         return kind
 
+    def __eq__(self, other: object) -> bool:
+        # the same system: equal results compare equal (pickled copies included)
+        if not isinstance(other, Units):
+            return NotImplemented
+        return (self.radius, self.g, self.mass) == (other.radius, other.g, other.mass)
+
+    def __hash__(self) -> int:
+        return hash((self.radius, self.g, self.mass))
+
     def __repr__(self) -> str:
         if not self.is_si:
             return "Units()"
