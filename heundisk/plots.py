@@ -759,8 +759,10 @@ def motion_figure(
 
     Examples
     --------
-    >>> from heundisk.motion import Motion, MotionState
-    >>> fig = motion_figure(Motion(Disk.euler_toy(), MotionState("1.0", 0, 1, -2)), points=50)
+    >>> from heundisk import InitialState
+    >>> from heundisk.motion import Motion
+    >>> state = InitialState("1.0", 1, -2, theta_dot0=0)
+    >>> fig = motion_figure(Motion(Disk.euler_toy(), state), points=50)
     >>> sorted(ax.get_label() for ax in fig.axes)
     ['(a)', '(b)', '(c)', '(d)', '(e)']
     >>> panels = {ax.get_label(): ax for ax in fig.axes}
