@@ -33,4 +33,4 @@ EXPONENTS = {
 }
 
 
-# derivation sources sha256: 38ab56cdaff1094e7522387e4a7051dc4a84a9c18408c0604275598260a5f7b3
+# derivation sources sha256: 5328651fe697c0804f51689aec6b10bd8afbddfc10c2eb54a60197dfe541f34b
