@@ -5,22 +5,22 @@ heundisk computes in the units of the disk, r = g = M = 1 (rim radius, gravity, 
 object converts a quantity of a given *kind* between that convention and SI, given the rim radius
 r in metres and g in m/s² (and the mass M in kg for forces and energies):
 
-=================  ==================  ====================  =========================
-kind               SI unit             dimensionless unit    factor (SI = factor · dimensionless)
-=================  ==================  ====================  =========================
-``rate``           rad/s               sqrt(g/r)             :math:`\sqrt{g/r}`
-``angular_accel``  rad/s^2             g/r                   :math:`g/r`
-``time``           s                   sqrt(r/g)             :math:`\sqrt{r/g}`
-``length``         m                   r                     :math:`r`
-``velocity``       m/s                 sqrt(g r)             :math:`\sqrt{g r}`
-``acceleration``   m/s^2               g                     :math:`g`
-``mass``           kg                  M                     :math:`M`
-``force``          N                   M g                   :math:`M g`
-``energy``         J                   M g r                 :math:`M g r`
-``angle``          rad                 rad                   1
-``specific_energy``  J/kg              g r                   :math:`g r`
-``force_per_weight``  M g              M g                   1
-=================  ==================  ====================  =========================
+====================  =======  ==================  ====================================
+kind                  SI unit  dimensionless unit  factor (SI = factor · dimensionless)
+====================  =======  ==================  ====================================
+``rate``              rad/s    sqrt(g/r)           :math:`\sqrt{g/r}`
+``angular_accel``     rad/s^2  g/r                 :math:`g/r`
+``time``              s        sqrt(r/g)           :math:`\sqrt{r/g}`
+``length``            m        r                   :math:`r`
+``velocity``          m/s      sqrt(g r)           :math:`\sqrt{g r}`
+``acceleration``      m/s^2    g                   :math:`g`
+``mass``              kg       M                   :math:`M`
+``force``             N        M g                 :math:`M g`
+``energy``            J        M g r               :math:`M g r`
+``angle``             rad      rad                 1
+``specific_energy``   J/kg     g r                 :math:`g r`
+``force_per_weight``  M g      M g                 1
+====================  =======  ==================  ====================================
 
 A derivative with respect to the tilt (db/dθ, per radian) has the kind of its numerator. Tilts are
 angles, in radians; in input they may carry a unit, ``"85deg"`` (see
