@@ -139,7 +139,8 @@ def test_a_shifted_event_time_is_caught(monkeypatch):
 
     monkeypatch.setattr(event, "event_path", shifted)
     mo = _toy(RATES["rising"])
-    monkeypatch.setattr(mo, "_path", None)  # built again (shifted), the cached one restored
+    # built again (shifted), the cached one restored; raising=False: this test may run first
+    monkeypatch.setattr(mo, "_path", None, raising=False)
     with pytest.raises(PrecisionLossError, match="time to the upright disagrees"):
         mo.at(["0.1"])
 
