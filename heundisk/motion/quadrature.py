@@ -532,7 +532,12 @@ def _bounce(pot: EffectivePotential, tp: TurningPoints) -> mpmath.mpf | None:
 
 
 def time_to_end(
-    pot: EffectivePotential, tp: TurningPoints, dps: int, *, guard: int = 0
+    pot: EffectivePotential,
+    tp: TurningPoints,
+    dps: int,
+    *,
+    guard: int = 0,
+    parts: list | None = None,
 ) -> tuple[mpmath.mpf, list]:
     r"""Time from θ0 until θ reaches ``tp.theta_end`` (the event that ends the model).
 
@@ -546,6 +551,9 @@ def time_to_end(
     the step halving from 1/4 to 1/256 until two consecutive rules agree to
     10^-(dps+guard+1) (*estimated*); else :class:`~heundisk.errors.PrecisionLossError`, which
     names the `dps` digits asked for.
+
+    A list passed as `parts` receives the time of each piece of the accepted rule, in order (the
+    first is the time from θ0 to the turning point when the way passes through one).
     """
     digits = dps + guard
     work = digits + 15
@@ -561,6 +569,8 @@ def time_to_end(
         with mpmath.workdps(work):
             s = pot.sample([theta0], work)
             rate = pot.state_rates(work)[0]
+            if parts is not None:
+                parts[:] = [mpmath.mpf(0)]
             return mpmath.mpf(0), [(1, [(s.theta[0], rate, s.b[0], s.v0[0])])]
     prev = None
     for level in range(2, 9):  # tanh-sinh, the step halving until two rules agree
@@ -576,7 +586,9 @@ def time_to_end(
             E = pot.energy(work)
             J = pot.constants(work)[3]
             states = []
+            times = []
             for lo, hi, root in pieces:
+                before = total
                 # the direction of travel on this piece: towards the turning point, then away
                 sign = 1 if (hi > lo if root is None else (hi > root) == (lo == root)) else -1
                 if root is None:
@@ -597,6 +609,7 @@ def time_to_end(
                         else:
                             # next to the root E - U cancels: its limit, F ≈ F'(θr)(θ - θr)
                             total += wt * mpmath.sqrt(abs(span) * J / (2 * abs(dU)))
+                times.append(total - before)
                 piece = []
                 for th, U, b, v in zip(xs, s.U, s.b, s.v0, strict=True):
                     F = 2 * (E - U) / J
@@ -608,6 +621,8 @@ def time_to_end(
                 total = total.real
             tol = mpmath.mpf(10) ** -(digits + 1)
             if prev is not None and abs(total - prev) <= tol * abs(total):
+                if parts is not None:
+                    parts[:] = [mpmath.re(x) for x in times]
                 return +total, states
             prev = total
     raise PrecisionLossError(f"the time to the end of the model did not converge to {dps} digits")

@@ -401,8 +401,10 @@ class Motion:
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
             elif tp.kind == "reaches_upright":
-                t_end, states = time_to_end(self.pot, tp, dps, guard=2)
+                parts: list = []
+                t_end, states = time_to_end(self.pot, tp, dps, guard=2, parts=parts)
                 out["time_to_end"] = t_end / s
+                out.update(self._time_to_turn(tp, parts, s))
                 # the forces on the way, sampled at the quadrature's nodes (estimated)
                 N, ratio = self._forces_along(states)
                 N = floor(N, path_size(self.pot, states, self._work), dps)
@@ -413,8 +415,11 @@ class Motion:
                 # known: sampled from θ0 (through the turning point, if any) to within 10^-8 of
                 # the end, refined by golden-section search (estimated)
                 states = path_to_end(self.pot, tp, dps + 2)
+                parts = []
                 if tp.theta_end == 0:
-                    out["time_to_flat"] = time_to_end(self.pot, tp, dps, guard=2)[0] / s
+                    t_flat = time_to_end(self.pot, tp, dps, guard=2, parts=parts)[0]
+                    out["time_to_flat"] = t_flat / s
+                out.update(self._time_to_turn(tp, parts, s))
                 N, ratio = self._forces_along(states)
                 if tp.theta_end == 0:
                     # the path stops 10^-8 short of θ = 0, where the extremes lie: the θ -> 0
@@ -435,6 +440,22 @@ class Motion:
             )
         self._summary = summary
         return summary
+
+    def _time_to_turn(self, tp, parts: list, s) -> dict:
+        """The time to the turning point on the way to the end, where that point is printed.
+
+        0 for a start at rest there (as a nutation's time to θ_max from rest), else the first
+        piece of :func:`~heundisk.motion.quadrature.time_to_end` (``parts``; none for a way to
+        θ -> π, whose time is not computed).
+        """
+        from .quadrature import _bounce
+
+        if _bounce(self.pot, tp) is None:
+            return {}
+        name = "time_to_theta_min" if tp.upward else "time_to_theta_max"
+        if self.pot.theta_dot0 == 0:
+            return {name: mpmath.mpf(0)}
+        return {name: parts[0] / s} if parts else {}
 
     def notes(self) -> list[str]:
         """Remarks on the validity of the result (empty for most motions), one sentence each.
