@@ -516,3 +516,169 @@ def test_the_nodes_per_digit_of_the_documented_range():
     # about 800 digits; measured at 100 digits (512 nodes), a power of two above 5 per digit
     mo = Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "-1/3", "-2"), dps=100)
     assert mo.nutation().nodes <= 8 * 100, mo.nutation().nodes
+
+
+# --- the time series of a disk that falls flat, and the times of the turning points visited
+# (review of issues 20/21, items 2 and 3)
+
+
+def _pendulum_state(disk, theta0, theta_dot0, t):
+    """The compound pendulum (b = v0 = 0) at time t: (theta, theta_dot, N), by its quadrature.
+
+    Independent of heundisk.motion: t(theta) = int dtheta / sqrt(2(E - z)/J) from theta0 down to
+    theta, inverted by the secant method; N = 1 + z'' (the centre's vertical acceleration, M = g
+    = 1) with z'' = z'(theta) theta'' + z''(theta) theta_dot^2 and J theta'' = -z'(theta).
+    Only for a disk moving down from theta0 (theta_dot0 <= 0).
+    """
+    a, _, e = constants(disk)
+    J = a + 1 + e * e / 4
+
+    w0 = J * mpmath.mpf(theta_dot0) ** 2 / 2
+
+    def rate_below(dl):
+        # E - z(theta0 - dl) by the difference formulas of sin and cos (no cancellation)
+        c = mpmath.cos(theta0 - dl / 2) - e / 2 * mpmath.sin(theta0 - dl / 2)
+        return mpmath.sqrt(2 * (w0 + 2 * mpmath.sin(dl / 2) * c) / J)
+
+    def time(x):
+        # y = theta0 - (theta0 - x) u^2 takes out the sqrt singularity of a start at rest
+        d = theta0 - x
+        return mpmath.quad(lambda u: 2 * d * u / rate_below(d * u * u), [0, 1])
+
+    th = mpmath.findroot(lambda x: time(x) - t, (theta0 * (1 - t / 2), theta0 * (1 - t)))
+    td = -rate_below(theta0 - th)
+    dz = mpmath.cos(th) - e / 2 * mpmath.sin(th)
+    ddz = -mpmath.sin(th) - e / 2 * mpmath.cos(th)
+    return th, td, 1 + dz * (-dz / J) + ddz * td * td
+
+
+def test_falls_flat_has_its_time_series_up_to_theta_0():
+    # regression: at() raised MotionKindError for falls_flat ("the quadratures do not reach
+    # theta = 0") although time_to_flat is a quadrature to theta = 0
+    disk = Disk.euler_toy()
+    mo = Motion(disk, MotionState("0.5", 0, 0, 0), dps=16)
+    with mpmath.workdps(40):
+        _, t_flat = _pendulum(disk, mpmath.mpf("0.5"))
+        times = ["0.5", "1.2", mpmath.nstr(t_flat, 25), "2"]
+    ser = mo.at(times)
+    with mpmath.workdps(25):
+        # the rows stop at the event (as for reaches_upright): t = 2 > time_to_flat has none
+        assert len(ser) == 3 and _rel(ser.event_time, t_flat) <= 4e-16, ser.event_time
+        for i, t in enumerate(times[:2]):
+            th, td, N = _pendulum_state(disk, mpmath.mpf("0.5"), 0, mpmath.mpf(t))
+            for col, want in (("theta", th), ("theta_dot", td), ("normal_force", N)):
+                # dps 16 (estimated): 1e-16 of the size, a 4x margin on the last digit
+                assert _rel(ser.columns[col][i], want) <= 4e-16, (col, t, ser.columns[col][i])
+        # at theta = 0: theta_dot^2 = 2(E - e/2)/J (the centre at height e/2 on the face)
+        a, _, e = constants(disk)
+        J = a + 1 + e * e / 4
+        E = mpmath.sin(0.5) + e / 2 * mpmath.cos(0.5)
+        assert abs(ser.theta[2]) <= 4e-16, ser.theta[2]
+        assert _rel(ser.theta_dot[2], -mpmath.sqrt(2 * (E - e / 2) / J)) <= 4e-16
+        for col in ("phi", "psi", "x1", "x2", "phi_dot", "psi_dot"):
+            assert all(v == 0 for v in ser.columns[col]), col  # b = v0 = 0: planar, no rolling
+
+
+def test_falls_flat_time_series_at_more_digits_follows_the_newton_euler_integration():
+    # the mpmath path (dps > 18) against mpmath's Taylor integration of (5)-(12) at 25 digits
+    disk = Disk.euler_toy()
+    ser = Motion(disk, MotionState("0.5", "0.1", 0, 0), dps=20).at(["0.7", "1.2"])
+    with mpmath.workdps(25):
+        f = trajectory(disk, mpmath.mpf("0.5"), "0.1", 0, 0)
+        for i, t in enumerate(("0.7", "1.2")):
+            y = f(mpmath.mpf(t))
+            for col, k in (("theta", 0), ("theta_dot", 3)):
+                err = _rel(ser.columns[col][i], y[k])
+                assert err <= 4e-20, (col, t, mpmath.nstr(err, 3))
+
+
+def test_falls_flat_time_series_on_the_command_line(capsys):
+    import json
+    from decimal import Decimal
+
+    args = ["motion", "--disk", "euler-toy", "--theta0", "0.5", "--theta-dot0", "0"]
+    args += ["--b0", "0", "--v0", "0", "--t", "0.5,1.2,2"]
+    assert main(args) == 0
+    out = capsys.readouterr()
+    rows = out.out.strip().splitlines()
+    assert rows[0].startswith("t,theta") and len(rows) == 3, out.out
+    assert rows[2].startswith("1.2,0.0304748832875510"), rows[2]
+    assert "lies flat (theta = 0) at t = 1.236701739521677; the series stops" in out.err
+    assert main([*args, "--format", "json"]) == 0
+    meta = json.loads(capsys.readouterr().out, parse_float=Decimal)["meta"]
+    assert meta["event"] == "falls_flat" and str(meta["event_time"]).startswith("1.2367017395")
+
+
+def test_the_time_to_the_turning_point_visited_on_the_way_to_the_upright():
+    # regression: theta_min was printed, time_to_theta_min empty. From pi/2 back to pi/2 the way
+    # down and the way up take the same time (time reversal): half of issue 20's independent
+    # return time 4.64938297915048 (15 digits given: half a unit of the last, 4x margin)
+    s = Motion(Disk.euler_toy(), MotionState("pi/2", "-0.1", "0.3", "1"), dps=16).summary()
+    assert s.theta_min is not None and s.time_to_theta_max is None
+    half = mpmath.mpf("4.64938297915048") / 2
+    assert _rel(s.time_to_theta_min, half) <= 4 * 5e-15, (s.time_to_theta_min, half)
+
+
+@pytest.mark.slow
+def test_the_time_to_the_turning_point_visited_follows_the_integration():
+    # the Taylor integration's theta_dot = 0 locates the turning point (~8 s)
+    mo = Motion(Disk.euler_toy(), MotionState("pi/2", "-0.1", "0.3", "1"), dps=16)
+    s = mo.summary()
+    assert s.time_to_theta_max is None
+    with mpmath.workdps(25):
+        f = trajectory(Disk.euler_toy(), mpmath.pi / 2, "-0.1", "0.3", "1")
+        t_min = crossing(f, 3, 0, mpmath.mpf("2.32"))
+        assert _rel(f(t_min)[0], s.theta_min) <= 4e-16
+    # 16 digits asked: 4x margin on the last one
+    assert _rel(s.time_to_theta_min, t_min) <= 4e-16, (s.time_to_theta_min, t_min)
+
+
+def test_the_time_to_the_turning_point_of_a_disk_that_falls_flat():
+    # regression: from rest at theta_max the time was empty (a nutation prints 0 there)
+    disk = Disk.euler_toy()
+    rest = Motion(disk, MotionState("0.5", 0, 0, 0), dps=8).summary()
+    assert rest.theta_max == mpmath.mpf("0.5") and rest.time_to_theta_max == 0
+    up = Motion(disk, MotionState("0.5", "0.1", 0, 0), dps=16).summary()
+    a, _, e = constants(disk)
+    with mpmath.workdps(30):
+        J = a + 1 + e * e / 4
+        E = mpmath.sin(0.5) + e / 2 * mpmath.cos(0.5) + J * mpmath.mpf("0.1") ** 2 / 2
+
+        def gap(x):
+            return E - mpmath.sin(x) - e / 2 * mpmath.cos(x)
+
+        top = mpmath.findroot(gap, 0.51)
+        # the compound pendulum's time up to its turning point (the sqrt singularity at top
+        # removed by x = top - (top - 0.5) u^2)
+        d = top - mpmath.mpf("0.5")
+
+        def below(dl):
+            # E - z(top - dl) = z(top) - z(top - dl) by the difference formulas (no cancellation)
+            c = mpmath.cos(top - dl / 2) - e / 2 * mpmath.sin(top - dl / 2)
+            return 2 * mpmath.sin(dl / 2) * c
+
+        t_top = mpmath.quad(lambda u: 2 * d * u / mpmath.sqrt(2 * below(d * u * u) / J), [0, 1])
+    assert _rel(up.time_to_theta_max, t_top) <= 4e-16, (up.time_to_theta_max, t_top)
+
+
+def test_a_disk_moving_straight_down_falls_flat_in_a_positive_time():
+    # regression: with theta_dot0 < 0 (no turning point on the way) time_to_flat was the
+    # negative of the time (-1.087585432426245 for this state): the rule's span was signed
+    disk = Disk.euler_toy()
+    mo = Motion(disk, MotionState("0.5", "-0.1", 0, 0), dps=16)
+    s = mo.summary()
+    a, _, e = constants(disk)
+    with mpmath.workdps(30):
+        J = a + 1 + e * e / 4
+        E = mpmath.sin(0.5) + e / 2 * mpmath.cos(0.5) + J * mpmath.mpf("0.1") ** 2 / 2
+
+        def rate(x):
+            return mpmath.sqrt(2 * (E - mpmath.sin(x) - e / 2 * mpmath.cos(x)) / J)
+
+        t_flat = mpmath.quad(lambda x: 1 / rate(x), [0, 0.5])  # regular: rate > 0 on [0, 0.5]
+        assert _rel(s.time_to_flat, t_flat) <= 4e-16, (s.time_to_flat, t_flat)
+        ser = mo.at(["0.5", "5"])
+        assert len(ser) == 1 and _rel(ser.event_time, t_flat) <= 4e-16
+        th, td, N = _pendulum_state(disk, mpmath.mpf("0.5"), "-0.1", mpmath.mpf("0.5"))
+        for col, want in (("theta", th), ("theta_dot", td), ("normal_force", N)):
+            assert _rel(ser.columns[col][0], want) <= 4e-16, (col, ser.columns[col][0], want)

@@ -81,8 +81,8 @@ def test_negative_time_is_refused(toy16):
 
 
 def test_a_motion_that_falls_flat_has_no_time_series(monkeypatch):
-    # the way to theta -> 0 is not computed (reaches_upright is: tests/test_motion_event.py);
-    # such states are rare (no centrifugal barrier), so the kind is imposed here
+    # the way to theta -> 0 is computed only for b = v0 = 0 (tests/test_motion_edges.py);
+    # other such states are rare (no centrifugal barrier), so the kind is imposed here
     from heundisk.motion.turning_points import TurningPoints
 
     mo = Motion(Disk.euler_toy(), MotionState("1.0", "-0.3", "1", "-2"), dps=16)

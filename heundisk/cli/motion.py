@@ -310,9 +310,11 @@ def warn(mo, units=None, series=None) -> None:
             file=sys.stderr,
         )
     if series is not None and series.event_time is not None:
-        # a time series of a thick disk that reaches the upright stops at the event
+        # a time series of a thick disk that reaches the upright, or of a disk that falls
+        # flat, stops at the event
+        where = "reaches theta = pi/2" if s.kind == "reaches_upright" else "lies flat (theta = 0)"
         print(
-            "heundisk: note: the disk reaches theta = pi/2 at t = "
+            f"heundisk: note: the disk {where} at t = "
             f"{mpmath.nstr(series.event_time, s.dps)}; the series stops there",
             file=sys.stderr,
         )
@@ -355,10 +357,11 @@ def run(args: argparse.Namespace) -> int:
 
         series = mo.at(times)
         if series.event_time is not None:
-            # the JSON says where the rows stop (the time theta reaches pi/2, in the units of t)
+            # the JSON says where the rows stop (the time theta reaches pi/2, or 0, in the units
+            # of t; the event is named by the kind)
             meta = {
                 **meta,
-                "event": "reaches_upright",
+                "event": mo.summary().kind,
                 "event_time": json_cell(_fmt(series.event_time, mo.dps)),
             }
         if units.is_si:

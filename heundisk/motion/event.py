@@ -147,6 +147,8 @@ class EventPath:
 
     def invert(self, tau):
         """σ with time(σ) = τ, 0 ≤ τ ≤ duration (Newton's method, bisection safeguard)."""
+        if tau == self.duration:
+            return mpmath.mpf(1)  # the end exactly (at θ = 0 the series' rounding is all of θ)
         lo, hi = self.sigma0, mpmath.mpf(1)
         g = self.series["g"]
         s = lo + (hi - lo) * tau / self.duration
@@ -202,6 +204,7 @@ class EventPath:
         else:
             raise PrecisionLossError("the inversion of t(sigma) did not converge")
         sg = np.where(r == 0, s0[0], sg)  # the start exactly
+        sg = np.where(r == r.dtype.type(_to_np(self.duration, dtype)), 1, sg)  # the end exactly
         g = _clenshaw(S["g"], sg)
         end, th0 = _to_np(self.theta_end, dtype), _to_np(self.theta0, dtype)
         if self.theta_root is None:
@@ -249,7 +252,10 @@ class _Nodes:
     def __init__(self, pot: EffectivePotential, tp: TurningPoints, work: int):
         self.pot, self.work = pot, work
         end = tp.theta_end
-        if end is None or end == 0:
+        # to θ = 0 only for b ≡ 0 (b0 = v00 = 0): U is regular there and θ̇ finite; the node at
+        # θ = 0 itself, where solve refuses, is the state b = v0 = 0 at the centre's height
+        self.flat = end == 0
+        if end is None or (self.flat and (pot.state.b0 != 0 or pot.state.v0 != 0)):
             raise PrecisionLossError("the way to theta -> 0 is not computed")
         with mpmath.workdps(work):
             self.end = +end
@@ -291,6 +297,14 @@ class _Nodes:
             return mpmath.mpf(0), +self.root
         return s, self.root + (self.end - self.root) * s * s
 
+    def _flat_node(self) -> tuple:
+        """(θ, U, U', b, v0) at θ = 0 for b ≡ 0 (U' is not needed: θ = 0 is not a root)."""
+        from ..equations._numeric import energy_mp
+
+        z = mpmath.mpf(0)
+        a, bt, e, _ = self.pot.constants(self.work)
+        return z, energy_mp((z, z, z, z, z, z, z, z), a, bt, e), None, z, z
+
     def level(self, n: int) -> list[tuple]:
         """(σ, θ, g = dt/dσ, θ̇, b, v0) at σ_j = cos(jπ/n), j = 0..n."""
         with mpmath.workdps(self.work):
@@ -298,6 +312,9 @@ class _Nodes:
             # the tilt at −σ is the tilt at σ for the quadratic map: key by the σ ≥ 0 twin
             key = (lambda f: f) if self.root is None else (lambda f: min(f, 1 - f))
             new = sorted({key(f) for f in fr} - set(self.cache))
+            if self.flat and Fraction(0) in new:
+                new.remove(Fraction(0))
+                self.cache[Fraction(0)] = self._flat_node()
             if new:
                 pts = [self.theta(f) for f in new]
                 smp = self.pot.sample([th for _, th in pts], self.work)

@@ -595,7 +595,8 @@ def time_to_end(
                     xs = [(lo + hi) / 2 + (hi - lo) / 2 * x for x, _ in nodes]
                     s = pot.sample(xs, work)
                     for (_, wt), U in zip(nodes, s.U, strict=True):
-                        total += wt * (hi - lo) / 2 / mpmath.sqrt(2 * (E - U) / J)
+                        # |hi - lo|: a way down to θ = 0 runs from θ0 to a smaller end
+                        total += wt * abs(hi - lo) / 2 / mpmath.sqrt(2 * (E - U) / J)
                 else:
                     # θ = θr + span σ², σ = (1 + x)/2: dθ/√F = |span| σ dx / √F, finite at σ = 0
                     span = hi - root

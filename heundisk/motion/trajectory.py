@@ -656,17 +656,22 @@ class Motion:
                 # at the precision of the quadratures, so that u0 (and t = 0) is exact
                 with mpmath.workdps(max(work, nut.work if nut is not None else 0)):
                     cols = self._nutation_series(tau)
-            elif tp.kind == "reaches_upright":
+            elif tp.kind == "reaches_upright" or self._flat_time() is not None:
                 cols, kept, event = self._event_series(tau)
                 ts = [ts[i] for i in kept]
                 event_time = event / s
             else:
                 # a valid request this code cannot answer: a result it cannot give (exit 1 on
                 # the command line), not bad input
+                why = (
+                    "the way to theta -> pi (a planar disk falling onto its other face) is not "
+                    "integrated"
+                    if tp.theta_end != 0
+                    else "only a disk with b0 = v0 = 0 is followed to theta = 0"
+                )
                 raise MotionKindError(
-                    f"no time series for a motion of kind {tp.kind}: the tilt runs to theta = 0, "
-                    "a singular point of (21) the quadratures do not reach; the summary gives its "
-                    "energy, turning points and forces"
+                    f"no time series for a motion of kind {tp.kind}: {why}; the summary gives "
+                    "its energy, turning points and forces"
                 )
             cols["t"] = ts
             for key in ("theta_dot", "phi_dot", "psi_dot"):
@@ -675,24 +680,41 @@ class Motion:
             {c: cols[c] for c in (*COLUMNS, *RATES)}, dps, event_time, meta=self._meta()
         )
 
-    def event_path(self):
-        """The Chebyshev series of the way to θ = π/2 (kind ``reaches_upright``), else None.
+    def _flat_time(self):
+        """``time_to_flat`` of a disk that falls flat to θ = 0 with b ≡ 0, else None."""
+        tp = self._turning()
+        if tp.kind != "falls_flat" or tp.theta_end != 0:
+            return None
+        if self.state.b0 != 0 or self.state.v0 != 0:
+            return None
+        return self.summary().time_to_flat
 
-        Its duration is *checked*: it must agree with the tanh-sinh time of :meth:`summary`
-        to ``dps`` digits, else :class:`~heundisk.errors.PrecisionLossError`.
+    def _event_time(self):
+        """The time of the event that ends the model (the upright, or θ = 0), caller's units."""
+        s = self.summary()
+        return s.time_to_end if s.kind == "reaches_upright" else s.time_to_flat
+
+    def event_path(self):
+        """The Chebyshev series of the way to the end of the model, else None.
+
+        The end is θ = π/2 (kind ``reaches_upright``) or θ = 0 (kind ``falls_flat`` with
+        b0 = v0 = 0, where φ, ψ and the contact point stay 0). Its duration is *checked*: it
+        must agree with the tanh-sinh time of :meth:`summary` to ``dps`` digits, else
+        :class:`~heundisk.errors.PrecisionLossError`.
         """
         tp = self._turning()
-        if tp.kind != "reaches_upright":
+        if tp.kind != "reaches_upright" and self._flat_time() is None:
             return None
         if getattr(self, "_path", None) is None:
             from .event import event_path
 
             path = event_path(self.pot, tp, self.dps + 2)
             with mpmath.workdps(path.work):
-                ref = self.summary().time_to_end * self.pot.rate_scale(self.dps + 10)
+                ref = self._event_time() * self.pot.rate_scale(self.dps + 10)
                 if abs(path.duration - ref) > mpmath.mpf(10) ** -self.dps * abs(ref):
                     raise PrecisionLossError(
-                        "the time to the upright disagrees between two rules: "
+                        f"the time to {'the upright' if tp.kind == 'reaches_upright' else 'theta = 0'}"
+                        " disagrees between two rules: "
                         f"{mpmath.nstr(path.duration, self.dps + 2)} (Chebyshev) and "
                         f"{mpmath.nstr(ref, self.dps + 2)} (tanh-sinh)"
                     )
@@ -705,7 +727,7 @@ class Motion:
 
         cols: dict[str, list] = {c: [] for c in (*COLUMNS, *RATES)}
         kept = []
-        if self.summary().time_to_end == 0:
+        if self._event_time() == 0:
             # the start is the event (θ0 = π/2, the tilt moving up or θ̈ > 0): one row, t = 0
             return self._start_row(tau, cols), [i for i, t in enumerate(tau) if t == 0], 0
         path = self.event_path()
