@@ -2,6 +2,9 @@ r"""The way to the end of the model: θ(t), φ(t), ψ(t), the contact point and 
 
 For a thick disk whose tilt reaches θ = π/2 (kind ``reaches_upright``: the second rim touches
 the table) the tilt is monotone between θ0, at most one turning point θ_r and the end X = π/2.
+The same holds for a disk with b ≡ 0 (b0 = v00 = 0) that falls flat (``falls_flat``, X = 0):
+U is regular at θ = 0 and θ̇ finite there; the node at θ = 0 itself is the state b = v0 = 0
+with U(0) from the energy (solve is not called there).
 One smooth variable σ ∈ [−1, 1], increasing with time, covers every order of the way:
 
 * with a turning point θ_r on the far side of θ0 (θ_min, reached first when θ̇0 < 0):
@@ -409,7 +412,8 @@ def event_path(pot: EffectivePotential, tp: TurningPoints, dps: int) -> EventPat
     ----------
     pot : EffectivePotential
     tp : TurningPoints
-        Of kind ``reaches_upright`` (roots to about 2·dps digits).
+        Of kind ``reaches_upright``, or ``falls_flat`` to θ = 0 with b ≡ 0 (roots to about
+        2·dps digits).
     dps : int
 
     Returns
@@ -419,7 +423,8 @@ def event_path(pot: EffectivePotential, tp: TurningPoints, dps: int) -> EventPat
     Raises
     ------
     PrecisionLossError
-        If the N/2- and N-point results disagree at 2048 points, or the end is θ → 0.
+        If the N/2- and N-point results disagree at 2048 points, or the end is θ → 0 with
+        b ≢ 0.
 
     Examples
     --------

@@ -91,7 +91,10 @@ class MotionSummary(Record):
     ``theta_min`` and ``theta_max`` are turning points the motion visits: for the kinds that
     end (``reaches_upright``, ``falls_flat``) the turning point behind θ0 is given only when the
     tilt first moves towards it (θ̇0 pointing away from the end, or θ̇0 = 0 there); a disk that
-    goes straight to the end never visits it, and it is None (an empty cell).
+    goes straight to the end never visits it, and it is None (an empty cell). A turning point
+    given has its time (``time_to_theta_min``/``time_to_theta_max``): 0 for a start there at
+    rest (as for a nutation), else the time of the way there (None only on a way to θ -> π,
+    whose time is not computed).
 
     For ``falls_flat`` towards θ = 0 (b ≡ 0) ``normal_force_min`` and ``friction_ratio_max``
     include the θ → 0 limit of the forces in closed form (:meth:`Motion._flat_limit`): the
@@ -207,7 +210,8 @@ class TimeSeries(Rows):
     columns: dict[str, list]
     dps: int
     event_time: mpmath.mpf | None = None
-    """Where the series stops (kind ``reaches_upright``: the time θ reaches π/2), else None.
+    """Where the series stops (kind ``reaches_upright``: the time θ reaches π/2; kind
+    ``falls_flat`` with b ≡ 0: the time θ reaches 0), else None.
 
     Only the requested times t ≤ ``event_time`` have rows (in the order given)."""
     meta: dict[str, object] = field(default_factory=dict, compare=False)
@@ -614,14 +618,16 @@ class Motion:
         TimeSeries
             For a thick disk that reaches θ = π/2 (kind ``reaches_upright``) only the times
             t ≤ ``event_time`` have rows: the model ends there (the second rim touches down),
-            and ``event_time`` says where.
+            and ``event_time`` says where. Likewise for a disk with b0 = v0 = 0 that falls flat
+            (kind ``falls_flat``): rows up to θ = 0 at ``event_time`` = ``time_to_flat``.
 
         Raises
         ------
         ParameterError
             For a negative or non-finite time.
         MotionKindError
-            For a motion of kind ``falls_flat`` (θ → 0: its time series is not computed).
+            For a motion of kind ``falls_flat`` other than b ≡ 0 towards θ = 0 (towards θ -> π,
+            or b ≢ 0: its time series is not computed).
         """
         from ..core.numbers import to_fraction
 
@@ -712,9 +718,9 @@ class Motion:
             with mpmath.workdps(path.work):
                 ref = self._event_time() * self.pot.rate_scale(self.dps + 10)
                 if abs(path.duration - ref) > mpmath.mpf(10) ** -self.dps * abs(ref):
+                    where = "the upright" if tp.kind == "reaches_upright" else "theta = 0"
                     raise PrecisionLossError(
-                        f"the time to {'the upright' if tp.kind == 'reaches_upright' else 'theta = 0'}"
-                        " disagrees between two rules: "
+                        f"the time to {where} disagrees between two rules: "
                         f"{mpmath.nstr(path.duration, self.dps + 2)} (Chebyshev) and "
                         f"{mpmath.nstr(ref, self.dps + 2)} (tanh-sinh)"
                     )
