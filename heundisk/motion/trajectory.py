@@ -125,7 +125,10 @@ class MotionSummary(Record):
     ``theta_min`` and ``theta_max`` are turning points the motion visits: for the kinds that
     end (``reaches_upright``, ``falls_flat``) the turning point behind θ0 is given only when the
     tilt first moves towards it (θ̇0 pointing away from the end, or θ̇0 = 0 there); a disk that
-    goes straight to the end never visits it, and it is None (an empty cell).
+    goes straight to the end never visits it, and it is None (an empty cell). A turning point
+    given has its time (``time_to_theta_min``/``time_to_theta_max``): 0 for a start there at
+    rest (as for a nutation), else the time of the way there (None only on a way to θ -> π,
+    whose time is not computed).
 
     For ``falls_flat`` towards θ = 0 (b ≡ 0) ``normal_force_min`` and ``friction_ratio_max``
     include the θ → 0 limit of the forces in closed form (:meth:`Motion._flat_limit`): the
@@ -241,7 +244,8 @@ class TimeSeries(Rows):
     columns: dict[str, list]
     dps: int
     event_time: mpmath.mpf | None = None
-    """Where the series stops (kind ``reaches_upright``: the time θ reaches π/2), else None.
+    """Where the series stops (kind ``reaches_upright``: the time θ reaches π/2; kind
+    ``falls_flat`` with b ≡ 0: the time θ reaches 0), else None.
 
     Only the requested times t ≤ ``event_time`` have rows (in the order given)."""
     meta: dict[str, object] = field(default_factory=dict, compare=False)
@@ -500,8 +504,10 @@ class Motion:
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
             elif tp.kind == "reaches_upright":
-                t_end, states = time_to_end(self.pot, tp, dps, guard=2)
+                parts: list = []
+                t_end, states = time_to_end(self.pot, tp, dps, guard=2, parts=parts)
                 out["time_to_end"] = t_end / s
+                out.update(self._time_to_turn(tp, parts, s))
                 # the forces on the way, sampled at the quadrature's nodes (estimated)
                 N, ratio = self._forces_along(states)
                 N = floor(N, path_size(self.pot, states, self._work), dps)
@@ -512,8 +518,11 @@ class Motion:
                 # known: sampled from θ0 (through the turning point, if any) to within 10^-8 of
                 # the end, refined by golden-section search (estimated)
                 states = path_to_end(self.pot, tp, dps + 2)
+                parts = []
                 if tp.theta_end == 0:
-                    out["time_to_flat"] = time_to_end(self.pot, tp, dps, guard=2)[0] / s
+                    t_flat = time_to_end(self.pot, tp, dps, guard=2, parts=parts)[0]
+                    out["time_to_flat"] = t_flat / s
+                out.update(self._time_to_turn(tp, parts, s))
                 N, ratio = self._forces_along(states)
                 if tp.theta_end == 0:
                     # the path stops 10^-8 short of θ = 0, where the extremes lie: the θ -> 0
@@ -555,6 +564,22 @@ class Motion:
             )
         self._summary = summary
         return summary
+
+    def _time_to_turn(self, tp, parts: list, s) -> dict:
+        """The time to the turning point on the way to the end, where that point is printed.
+
+        0 for a start at rest there (as a nutation's time to θ_max from rest), else the first
+        piece of :func:`~heundisk.motion.quadrature.time_to_end` (``parts``; none for a way to
+        θ -> π, whose time is not computed).
+        """
+        from .quadrature import _bounce
+
+        if _bounce(self.pot, tp) is None:
+            return {}
+        name = "time_to_theta_min" if tp.upward else "time_to_theta_max"
+        if self.pot.theta_dot0 == 0:
+            return {name: mpmath.mpf(0)}
+        return {name: parts[0] / s} if parts else {}
 
     def notes(self) -> list[str]:
         """Remarks on the validity of the result (empty for most motions), one sentence each.
@@ -713,14 +738,16 @@ class Motion:
         TimeSeries
             For a thick disk that reaches θ = π/2 (kind ``reaches_upright``) only the times
             t ≤ ``event_time`` have rows: the model ends there (the second rim touches down),
-            and ``event_time`` says where.
+            and ``event_time`` says where. Likewise for a disk with b0 = v0 = 0 that falls flat
+            (kind ``falls_flat``): rows up to θ = 0 at ``event_time`` = ``time_to_flat``.
 
         Raises
         ------
         ParameterError
             For a negative or non-finite time.
         MotionKindError
-            For a motion of kind ``falls_flat`` (θ → 0: its time series is not computed).
+            For a motion of kind ``falls_flat`` other than b ≡ 0 towards θ = 0 (towards θ -> π,
+            or b ≢ 0: its time series is not computed).
         """
         from ..core.numbers import to_fraction
 
@@ -755,17 +782,22 @@ class Motion:
                 # at the precision of the quadratures, so that u0 (and t = 0) is exact
                 with mpmath.workdps(max(work, nut.work if nut is not None else 0)):
                     cols = self._nutation_series(tau)
-            elif tp.kind == "reaches_upright":
+            elif tp.kind == "reaches_upright" or self._flat_time() is not None:
                 cols, kept, event = self._event_series(tau)
                 ts = [ts[i] for i in kept]
                 event_time = event / s
             else:
                 # a valid request this code cannot answer: a result it cannot give (exit 1 on
                 # the command line), not bad input
+                why = (
+                    "the way to theta -> pi (a planar disk falling onto its other face) is not "
+                    "integrated"
+                    if tp.theta_end != 0
+                    else "only a disk with b0 = v0 = 0 is followed to theta = 0"
+                )
                 raise MotionKindError(
-                    f"no time series for a motion of kind {tp.kind}: the tilt runs to theta = 0, "
-                    "a singular point of (21) the quadratures do not reach; the summary gives its "
-                    "energy, turning points and forces"
+                    f"no time series for a motion of kind {tp.kind}: {why}; the summary gives "
+                    "its energy, turning points and forces"
                 )
             cols["t"] = ts
             for key in ("theta_dot", "phi_dot", "psi_dot"):
@@ -778,24 +810,41 @@ class Motion:
             {c: cols[c] for c in (*COLUMNS, *RATES)}, dps, event_time, meta=self._meta()
         )
 
-    def event_path(self):
-        """The Chebyshev series of the way to θ = π/2 (kind ``reaches_upright``), else None.
+    def _flat_time(self):
+        """``time_to_flat`` of a disk that falls flat to θ = 0 with b ≡ 0, else None."""
+        tp = self._turning()
+        if tp.kind != "falls_flat" or tp.theta_end != 0:
+            return None
+        if self.state.b0 != 0 or self.state.v0 != 0:
+            return None
+        return self.summary().time_to_flat
 
-        Its duration is *checked*: it must agree with the tanh-sinh time of :meth:`summary`
-        to ``dps`` digits, else :class:`~heundisk.errors.PrecisionLossError`.
+    def _event_time(self):
+        """The time of the event that ends the model (the upright, or θ = 0), caller's units."""
+        s = self.summary()
+        return s.time_to_end if s.kind == "reaches_upright" else s.time_to_flat
+
+    def event_path(self):
+        """The Chebyshev series of the way to the end of the model, else None.
+
+        The end is θ = π/2 (kind ``reaches_upright``) or θ = 0 (kind ``falls_flat`` with
+        b0 = v0 = 0, where φ, ψ and the contact point stay 0). Its duration is *checked*: it
+        must agree with the tanh-sinh time of :meth:`summary` to ``dps`` digits, else
+        :class:`~heundisk.errors.PrecisionLossError`.
         """
         tp = self._turning()
-        if tp.kind != "reaches_upright":
+        if tp.kind != "reaches_upright" and self._flat_time() is None:
             return None
         if getattr(self, "_path", None) is None:
             from .event import event_path
 
             path = event_path(self.pot, tp, self.dps + 2)
             with mpmath.workdps(path.work):
-                ref = self.summary().time_to_end * self.pot.rate_scale(self.dps + 10)
+                ref = self._event_time() * self.pot.rate_scale(self.dps + 10)
                 if abs(path.duration - ref) > mpmath.mpf(10) ** -self.dps * abs(ref):
+                    where = "the upright" if tp.kind == "reaches_upright" else "theta = 0"
                     raise PrecisionLossError(
-                        "the time to the upright disagrees between two rules: "
+                        f"the time to {where} disagrees between two rules: "
                         f"{mpmath.nstr(path.duration, self.dps + 2)} (Chebyshev) and "
                         f"{mpmath.nstr(ref, self.dps + 2)} (tanh-sinh)"
                     )
@@ -808,7 +857,7 @@ class Motion:
 
         cols: dict[str, list] = {c: [] for c in (*COLUMNS, *RATES)}
         kept = []
-        if self.summary().time_to_end == 0:
+        if self._event_time() == 0:
             # the start is the event (θ0 = π/2, the tilt moving up or θ̈ > 0): one row, t = 0
             return self._start_row(tau, cols), [i for i, t in enumerate(tau) if t == 0], 0
         path = self.event_path()
