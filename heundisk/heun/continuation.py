@@ -29,6 +29,18 @@ polynomial part since it decays like :math:`z^{-2}`). With :math:`d_p \le |c-p|`
 its tail bounds for the value and the derivative at :math:`|x| \le \eta R` are added to the
 radii. Every constant is an upper bound evaluated in balls; nothing is estimated.
 
+**Far out.** There :math:`M_B R^2 \approx R \sum_p |b_p|` grows like R although B decays like
+:math:`z^{-2}`, and the order where the induction closes grows like :math:`\sqrt R` (4.7e6
+terms a step at |c| = 1e12). Since :math:`\sum_p b_p = 0` (B has no :math:`1/z` term at
+infinity), :math:`B = \sum_{p \ne p_0} b_p (p - p_0) / ((z-p)(z-p_0))` for the nearest singular
+point :math:`p_0`; the coefficient of :math:`x^k` in :math:`1/((c-p+x)(c-p_0+x))` is at most
+:math:`(k+1) d_p^{-1} d_{p_0}^{-1} R^{-k} \le \tfrac43 d_p^{-1} d_{p_0}^{-1} (2R/3)^{-k}`
+(:math:`\max_k (k+1)(2/3)^k = 4/3`). With R replaced by 2R/3 (A's bound holds there a fortiori)
+this :math:`M_B R^2` stays bounded; it is used where it is 4 times smaller than the other one and
+the step stays within half of 2R/3. Then the order per step is bounded, and as the steps are a
+fixed fraction of R the cost grows like log|z| (times the working precision, which the loss of
+about log2|z| bits far out raises).
+
 **Steps.** The rounding errors of a ball recurrence propagate like the recurrence in absolute
 values, which grows like :math:`u_*^{-n}`, :math:`\sum_{k \ge 1} |P_{2,k}| u_*^k = |P_{2,0}|`
 (about R/4 when the three singular points are equally far): the step is
@@ -66,6 +78,10 @@ from .series import error_ball, maclaurin_radius, maclaurin_values
 __all__ = ["Continuation", "plan_leg", "step_size"]
 
 _BOUND_PREC = 64
+# the far form of B: (k+1) R^-k <= C (R/λ)^-k with λ = 3/2 and C = max_k (k+1) λ^-k = 4/3
+_FAR_SHRINK = arb(2) / 3
+_FAR_CONSTANT = arb(4) / 3
+_FAR_ETA = arb(1) / 2
 _ZERO = Exact(Fraction(0))
 _ONE = Exact(Fraction(1))
 State = tuple[acb, acb]
@@ -238,6 +254,7 @@ class _Residues:
 
     A: tuple[arb, arb, arb]
     B: tuple[arb, arb, arb]
+    far: tuple[tuple[arb, arb, arb], ...] = ()
 
     @classmethod
     def of(cls, eq: HeunEquation) -> _Residues:
@@ -246,7 +263,17 @@ class _Residues:
             a, q, ab = p["a"], p["q"], p["ab"]
             A = tuple(arb(abs(p[k]).upper()) for k in ("gamma", "delta", "epsilon"))
             B = (q / a, (q - ab) / (1 - a), (q - ab * a) / (a * (a - 1)))
-            return cls(A, tuple(arb(abs(b).upper()) for b in B))  # type: ignore[arg-type]
+            pts = (acb(0), acb(1), a)
+            # |b_p| |p - p0| for each reference point p0 (the far form of B, module docstring)
+            far = tuple(
+                tuple(arb(abs(B[i] * (pts[i] - pts[j])).upper()) for i in range(3))
+                for j in range(3)
+            )
+            return cls(
+                A,  # type: ignore[arg-type]
+                tuple(arb(abs(b).upper()) for b in B),  # type: ignore[arg-type]
+                far,  # type: ignore[arg-type]
+            )
 
 
 def _local_polys(p: dict[str, acb], c: acb) -> tuple[list[acb], list[acb], list[acb]]:
@@ -368,8 +395,17 @@ class Continuation:
             R = d[0].min(d[1]).min(d[2])
             if not R > 0:
                 raise PrecisionLossError("a continuation step reached a singular point")
-            MAR = sum((self.res.A[i] * R / d[i] for i in range(3)), arb(0))
+            MA = sum((self.res.A[i] / d[i] for i in range(3)), arb(0))
+            MAR = MA * R
             MBR2 = sum((self.res.B[i] * R * R / d[i] for i in range(3)), arb(0))
+            # far from the singular points M_B R^2 grows like R, and with it the order where
+            # the induction closes; the far form of B (module docstring) keeps it bounded
+            j = min(range(3), key=lambda i: float(d[i].mid()))
+            Rf = R * _FAR_SHRINK
+            MBf = sum((self.res.far[j][i] / (d[i] * d[j]) for i in range(3) if i != j), arb(0))
+            MBR2f = _FAR_CONSTANT * MBf * Rf * Rf
+            if reach < Rf * _FAR_ETA and MBR2f * 4 < MBR2:
+                R, MAR, MBR2 = Rf, MA * Rf, MBR2f
             MAR, MBR2 = arb(MAR.upper()), arb(MBR2.upper())
             eta = arb((reach / R).upper())
             h = float(reach.mid())

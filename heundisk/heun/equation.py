@@ -32,7 +32,7 @@ from flint import acb, arb, fmpq
 from ..core.numbers import to_fraction
 from ..errors import ParameterError
 
-__all__ = ["Exact", "HeunEquation", "exact_complex"]
+__all__ = ["MAX_ABS", "Exact", "HeunEquation", "exact_complex", "shown"]
 
 
 @dataclass(frozen=True)
@@ -91,10 +91,32 @@ class Exact:
         return mpmath.mpc(re, mpmath.mpf(self.im.numerator) / self.im.denominator)
 
     def __str__(self) -> str:
+        # for messages: a long exact part (1e400 is a 401-digit integer) in a short form
         if self.im == 0:
-            return str(self.re)
+            return _short(self.re)
         sign = "+" if self.im >= 0 else "-"
-        return f"{self.re}{sign}{abs(self.im)}j"
+        return f"{_short(self.re)}{sign}{_short(abs(self.im))}j"
+
+
+def _short(x: Fraction) -> str:
+    """x exactly when that is short, else to 15 significant digits (``1.0e+400``)."""
+    text = str(x)
+    if len(text) <= 40:
+        return text
+    with mpmath.workdps(20):
+        return mpmath.nstr(mpmath.mpf(x.numerator) / x.denominator, 15)
+
+
+MAX_ABS = 10**100
+"""The largest |z| and |parameter| accepted: the continuation plans its steps in floats, whose
+products of three such numbers (p_2 at a centre) stay far inside the float range."""
+
+
+def shown(value: object, x: Exact) -> str:
+    """How to echo an input in a message: the user's text, else the number in short form."""
+    if isinstance(value, str):
+        return value.strip()
+    return str(x)
 
 
 _REAL = r"(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?(?:/\d+)?"
@@ -119,7 +141,18 @@ def exact_complex(value: object, name: str) -> Exact:
     Traceback (most recent call last):
     ...
     heundisk.errors.ParameterError: q must satisfy a finite complex number, got 'x'
+    >>> exact_complex("-1e300", "z")
+    Traceback (most recent call last):
+    ...
+    heundisk.errors.ParameterError: z must satisfy |z| <= 1e100, got -1e300
     """
+    x = _read_complex(value, name)
+    if x.abs2() > MAX_ABS * MAX_ABS:
+        raise ParameterError(name, shown(value, x), f"|{name.split('[')[0]}| <= 1e100")
+    return x
+
+
+def _read_complex(value: object, name: str) -> Exact:
     if getattr(value, "ndim", None) == 0 and hasattr(value, "item"):
         value = value[()]  # type: ignore[index]
     allowed = "a finite complex number"
@@ -199,11 +232,11 @@ class HeunEquation:
         }
         A = vals["a"]
         if Exact(Fraction(0)) == A or Exact(Fraction(1)) == A:
-            raise ParameterError("a", str(A), "a complex number other than 0 and 1")
+            raise ParameterError("a", shown(a, A), "a complex number other than 0 and 1")
         g = vals["gamma"]
         if g.im == 0 and g.re.denominator == 1 and g.re <= 0:
             raise ParameterError(
-                "gamma", str(g), "a complex number other than 0, -1, -2, ... (DLMF 31.3.1)"
+                "gamma", shown(gamma, g), "a complex number other than 0, -1, -2, ... (DLMF 31.3.1)"
             )
         return cls(**vals)
 

@@ -33,7 +33,7 @@ from ..core.balls import bits_for, working_precision
 from ..core.numbers import check_dps
 from ..errors import ParameterError, PrecisionLossError
 from .continuation import Continuation, plan_leg
-from .equation import Exact, HeunEquation, exact_complex
+from .equation import Exact, HeunEquation, exact_complex, shown
 
 __all__ = ["heung", "heung_path"]
 
@@ -87,11 +87,16 @@ def _evaluate(
     path: list[Exact] | None = None,
 ) -> list[mpmath.mpf | mpmath.mpc]:
     bits = bits_for(dps) + _GUARD
-    # a real function at a real point (on the real segment, away from the cuts) is real
-    real = [eq.is_real and path is None and z.is_real for z in zs]
+    # a real function at a real point (on the real segment, away from the cuts) is real; so
+    # is its continuation along a path of real points (legs on the real axis, none through
+    # 1 or a: plan_leg refuses those, and detours only around points off the leg's line)
+    on_axis = path is None or all(p.is_real for p in path)
+    real = [eq.is_real and on_axis and z.is_real for z in zs]
     out: list[Any] = [None] * len(zs)
     todo = list(range(len(zs)))
+    need = math.ceil(dps * math.log2(10)) + 1
     for _attempt in range(_RETRIES):
+        short = 0  # the largest shortfall of accurate bits among the uncertified values
         with working_precision(bits + 16):
             cont = Continuation(eq, bits)
             for i in list(todo):
@@ -100,13 +105,20 @@ def _evaluate(
                 else:
                     y = cont.principal(zs[i])
                 v = y[derivative]
+                if real[i] and not v.imag.contains(0):  # cannot happen; never drop a part
+                    raise PrecisionLossError(f"Hl at z = {zs[i]} is not real as expected")
                 if _certified(v, dps, real[i]):
                     with mpmath.workdps(dps):
                         out[i] = _to_mp(v, dps, real[i])
                     todo.remove(i)
+                else:
+                    got = (v.real if real[i] else v).rel_accuracy_bits()
+                    short = max(short, need - got if v.is_finite() and got > -bits else 0)
         if not todo:
             return out
-        bits = int(bits * 1.6) + 64  # the loss grows with the precision: raise it in proportion
+        # the loss grows with the precision: raise it in proportion; far out (|z| = 1e60) the
+        # loss is a fixed number of bits, about log2|z|: add the measured shortfall too
+        bits = max(int(bits * 1.6) + 64, bits + int(1.25 * short) + 32)
     z = zs[todo[0]]
     raise PrecisionLossError(
         f"Hl{'`' if derivative else ''} at z = {z} could not be certified to {dps} digits "
@@ -167,7 +179,7 @@ def heung(
     >>> heung(2, 1, 1, 1, 1, 1, "1.5")
     Traceback (most recent call last):
     ...
-    heundisk.errors.ParameterError: z must satisfy a point off the cuts [1,inf), a*[1,inf), got 3/2
+    heundisk.errors.ParameterError: z must satisfy a point off the cuts [1,inf), a*[1,inf), got 1.5
     >>> heung(2, 1, 1, 1, 1, 1, "1.5+1e-12j") != heung(2, 1, 1, 1, 1, 1, "1.5-1e-12j")
     True
     """
@@ -181,11 +193,7 @@ def heung(
         name = "z" if shape == "scalar" else f"z[{i}]"
         x = exact_complex(v, name)
         if eq.on_cut(x):
-            raise ParameterError(
-                name,
-                str(x),
-                "a point off the cuts [1,inf), a*[1,inf)",
-            )
+            raise ParameterError(name, shown(v, x), "a point off the cuts [1,inf), a*[1,inf)")
         zs.append(x)
     out = _evaluate(eq, zs, derivative, dps)
     if shape == "scalar":
@@ -216,7 +224,9 @@ def heung_path(
     The multivalued Heun function (Motygin's ``HeunLmv``): the value at ``path[-1]`` of the
     continuation of Hℓ along straight legs through the given points, which may cross the cuts
     and wind around 1 and a; a leading 0 in `path` is ignored. No leg may pass through 1 or a.
-    For a path homotopic to the segment [0, z] this is :func:`heung`.
+    For a path homotopic to the segment [0, z] this is :func:`heung`. The value is a real mpf
+    when every parameter and every point of the path are real (as in :func:`heung`), else
+    an mpc.
 
     Examples
     --------

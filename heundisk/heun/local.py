@@ -88,7 +88,7 @@ from ..core.majorants import tail_bounds, terms_for
 from ..core.numbers import check_dps
 from ..errors import ParameterError, PrecisionLossError
 from .continuation import Continuation, State, on_segment, plan_leg
-from .equation import Exact, HeunEquation, exact_complex
+from .equation import Exact, HeunEquation, exact_complex, shown
 from .function import _certified, _to_mp
 from .series import (
     error_ball,
@@ -293,6 +293,8 @@ def _start_on(eq: HeunEquation, first: Exact) -> Exact:
 def _finish(v: acb, dps: int, real: bool) -> Any:
     """The value rounded once to dps digits if its ball certifies them, else None."""
     if real:
+        if not v.imag.contains(0):  # cannot happen; never drop a part
+            raise PrecisionLossError("a value expected real has an imaginary part")
         v = acb(v.real)
     if _certified(v, dps, real):
         import mpmath
@@ -349,9 +351,9 @@ def second_solution(
     g = _integer_gamma(eq.gamma)
     if g is not None and g <= 0:
         if eq.on_cut(x):
-            raise ParameterError("z", str(x), "a point off [1,inf) and a*[1,inf)")
+            raise ParameterError("z", shown(z, x), "a point off [1,inf) and a*[1,inf)")
     elif (x.im == 0 and x.re <= 0) or eq.on_cut(x):
-        raise ParameterError("z", str(x), "a point off (-inf,0], [1,inf) and a*[1,inf)")
+        raise ParameterError("z", shown(z, x), "a point off (-inf,0], [1,inf) and a*[1,inf)")
     real = eq.is_real and x.is_real
     bits = bits_for(dps) + 24
     for _ in range(5):
@@ -439,7 +441,14 @@ def second_solution_path(
             raise ParameterError(
                 "path", f"a leg from {pts[i - 1]} to {p}", "legs that avoid 0, 1 and a"
             )
-    real = False
+    # real as second_solution is at a real point: the legs then lie on the real axis, on
+    # (0, inf) unless y2 is analytic at 0 (gamma = 0, -1, ...), and none passes 1 or a
+    g = _integer_gamma(eq.gamma)
+    real = (
+        eq.is_real
+        and all(p.is_real for p in pts)
+        and ((g is not None and g <= 0) or all(p.re > 0 for p in pts))
+    )
     bits = bits_for(dps) + 24
     for _ in range(5):
         with working_precision(bits + 16):
