@@ -556,7 +556,7 @@ def test_falls_flat_has_its_time_series_up_to_theta_0():
     # regression: at() raised MotionKindError for falls_flat ("the quadratures do not reach
     # theta = 0") although time_to_flat is a quadrature to theta = 0
     disk = Disk.euler_toy()
-    mo = Motion(disk, MotionState("0.5", 0, 0, 0), dps=16)
+    mo = Motion(disk, InitialState("0.5", 0, 0, theta_dot0=0), dps=16)
     with mpmath.workdps(40):
         _, t_flat = _pendulum(disk, mpmath.mpf("0.5"))
         times = ["0.5", "1.2", mpmath.nstr(t_flat, 25), "2"]
@@ -582,7 +582,7 @@ def test_falls_flat_has_its_time_series_up_to_theta_0():
 def test_falls_flat_time_series_at_more_digits_follows_the_newton_euler_integration():
     # the mpmath path (dps > 18) against mpmath's Taylor integration of (5)-(12) at 25 digits
     disk = Disk.euler_toy()
-    ser = Motion(disk, MotionState("0.5", "0.1", 0, 0), dps=20).at(["0.7", "1.2"])
+    ser = Motion(disk, InitialState("0.5", 0, 0, theta_dot0="0.1"), dps=20).at(["0.7", "1.2"])
     with mpmath.workdps(25):
         f = trajectory(disk, mpmath.mpf("0.5"), "0.1", 0, 0)
         for i, t in enumerate(("0.7", "1.2")):
@@ -613,7 +613,9 @@ def test_the_time_to_the_turning_point_visited_on_the_way_to_the_upright():
     # regression: theta_min was printed, time_to_theta_min empty. From pi/2 back to pi/2 the way
     # down and the way up take the same time (time reversal): half of issue 20's independent
     # return time 4.64938297915048 (15 digits given: half a unit of the last, 4x margin)
-    s = Motion(Disk.euler_toy(), MotionState("pi/2", "-0.1", "0.3", "1"), dps=16).summary()
+    s = Motion(
+        Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16
+    ).summary()
     assert s.theta_min is not None and s.time_to_theta_max is None
     half = mpmath.mpf("4.64938297915048") / 2
     assert _rel(s.time_to_theta_min, half) <= 4 * 5e-15, (s.time_to_theta_min, half)
@@ -622,7 +624,7 @@ def test_the_time_to_the_turning_point_visited_on_the_way_to_the_upright():
 @pytest.mark.slow
 def test_the_time_to_the_turning_point_visited_follows_the_integration():
     # the Taylor integration's theta_dot = 0 locates the turning point (~8 s)
-    mo = Motion(Disk.euler_toy(), MotionState("pi/2", "-0.1", "0.3", "1"), dps=16)
+    mo = Motion(Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16)
     s = mo.summary()
     assert s.time_to_theta_max is None
     with mpmath.workdps(25):
@@ -636,9 +638,9 @@ def test_the_time_to_the_turning_point_visited_follows_the_integration():
 def test_the_time_to_the_turning_point_of_a_disk_that_falls_flat():
     # regression: from rest at theta_max the time was empty (a nutation prints 0 there)
     disk = Disk.euler_toy()
-    rest = Motion(disk, MotionState("0.5", 0, 0, 0), dps=8).summary()
+    rest = Motion(disk, InitialState("0.5", 0, 0, theta_dot0=0), dps=8).summary()
     assert rest.theta_max == mpmath.mpf("0.5") and rest.time_to_theta_max == 0
-    up = Motion(disk, MotionState("0.5", "0.1", 0, 0), dps=16).summary()
+    up = Motion(disk, InitialState("0.5", 0, 0, theta_dot0="0.1"), dps=16).summary()
     a, _, e = constants(disk)
     with mpmath.workdps(30):
         J = a + 1 + e * e / 4
@@ -665,7 +667,7 @@ def test_a_disk_moving_straight_down_falls_flat_in_a_positive_time():
     # regression: with theta_dot0 < 0 (no turning point on the way) time_to_flat was the
     # negative of the time (-1.087585432426245 for this state): the rule's span was signed
     disk = Disk.euler_toy()
-    mo = Motion(disk, MotionState("0.5", "-0.1", 0, 0), dps=16)
+    mo = Motion(disk, InitialState("0.5", 0, 0, theta_dot0="-0.1"), dps=16)
     s = mo.summary()
     a, _, e = constants(disk)
     with mpmath.workdps(30):
