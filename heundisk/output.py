@@ -70,6 +70,7 @@ __all__ = [
     "COLUMNS",
     "EXTENSIONS",
     "FORMATS",
+    "MOTION_SUMMARY_KEYS",
     "PAYLOAD_KEYS",
     "JSONNumber",
     "check_writable",
@@ -86,6 +87,38 @@ __all__ = [
 FORMATS = ("csv", "json", "markdown")
 EXTENSIONS = {".csv": "csv", ".json": "json", ".md": "markdown", ".markdown": "markdown"}
 COLUMNS = ("theta", "b", "db_dtheta", "v0")
+
+MOTION_SUMMARY_KEYS = (
+    "energy",
+    "theta_min",
+    "theta_max",
+    "period",
+    "delta_phi",
+    "delta_psi",
+    "normal_force_min",
+    "friction_ratio_max",
+    "kind",
+    "lifts_off",
+    "time_to_theta_min",
+    "time_to_theta_max",
+    "time_to_end",
+    "contact_displacement_x1",
+    "contact_displacement_x2",
+    "time_to_flat",
+    "mean_precession",
+    "rotation_number_phi",
+    "rotation_number_psi",
+    "resonant",
+    "rosette_centre_x1",
+    "rosette_centre_x2",
+    "rosette_radius",
+    "drift_velocity_x1",
+    "drift_velocity_x2",
+)
+"""The keys of ``heundisk motion``'s summary, in order, and the columns of
+:class:`heundisk.motion.MotionSummary` (``SUMMARY_COLUMNS``). A contract: users script against
+them, so new keys come only at the end. Here, in the light output layer, so that the command line
+names them without importing the motion package (flint, numpy)."""
 
 PAYLOAD_KEYS = {
     "table": "rows",

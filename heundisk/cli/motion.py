@@ -12,7 +12,7 @@ import sys
 from .. import __version__
 from ..core.numbers import check_dps, to_fraction
 from ..errors import ParameterError
-from ..output import json_cell, json_document, render
+from ..output import MOTION_SUMMARY_KEYS, json_cell, json_document, render
 from ..tilt import format_tilt
 from ..units import Units
 from .options import (
@@ -30,33 +30,7 @@ from .options import (
 
 __all__ = ["SUMMARY_KEYS", "add", "motion_from_args", "parse_times", "summary_dict", "warn"]
 
-SUMMARY_KEYS = (
-    "energy",
-    "theta_min",
-    "theta_max",
-    "period",
-    "delta_phi",
-    "delta_psi",
-    "normal_force_min",
-    "friction_ratio_max",
-    "kind",
-    "lifts_off",
-    "time_to_theta_min",
-    "time_to_theta_max",
-    "time_to_end",
-    "contact_displacement_x1",
-    "contact_displacement_x2",
-    "time_to_flat",
-    "mean_precession",
-    "rotation_number_phi",
-    "rotation_number_psi",
-    "resonant",
-    "rosette_centre_x1",
-    "rosette_centre_x2",
-    "rosette_radius",
-    "drift_velocity_x1",
-    "drift_velocity_x2",
-)
+SUMMARY_KEYS = MOTION_SUMMARY_KEYS  # the one list, in heundisk.output
 
 
 def add(sub: argparse._SubParsersAction) -> None:

@@ -26,6 +26,7 @@ import numpy as np
 
 from ..core.balls import mpf_from_fraction
 from ..errors import MotionKindError, ParameterError, PrecisionLossError
+from ..output import MOTION_SUMMARY_KEYS
 from ..parameters import Disk
 from ..results import Record, Rows, format_value, rows_text
 from ..state import InitialState
@@ -49,34 +50,8 @@ COLUMNS = ("t", "theta", "theta_dot", "phi", "psi", "x1", "x2", "normal_force")
 RATES = ("phi_dot", "psi_dot")
 """Columns a :class:`TimeSeries` has besides :data:`COLUMNS`: φ̇ = b(θ(t)), ψ̇ = v0(θ(t))."""
 
-SUMMARY_COLUMNS = (
-    "energy",
-    "theta_min",
-    "theta_max",
-    "period",
-    "delta_phi",
-    "delta_psi",
-    "normal_force_min",
-    "friction_ratio_max",
-    "kind",
-    "lifts_off",
-    "time_to_theta_min",
-    "time_to_theta_max",
-    "time_to_end",
-    "contact_displacement_x1",
-    "contact_displacement_x2",
-    "time_to_flat",
-    "mean_precession",
-    "rotation_number_phi",
-    "rotation_number_psi",
-    "resonant",
-    "rosette_centre_x1",
-    "rosette_centre_x2",
-    "rosette_radius",
-    "drift_velocity_x1",
-    "drift_velocity_x2",
-)
-"""The columns of a :class:`MotionSummary` (those of ``heundisk motion``'s summary)."""
+SUMMARY_COLUMNS = MOTION_SUMMARY_KEYS
+"""The columns of a :class:`MotionSummary`: :data:`heundisk.output.MOTION_SUMMARY_KEYS`."""
 
 #: The kind (:data:`heundisk.units.KINDS`) of every output of :meth:`Motion.summary` and
 #: :meth:`Motion.at` that is not an angle or a pure number.
