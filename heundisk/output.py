@@ -81,6 +81,7 @@ __all__ = [
     "render",
     "table_to_numpy",
     "table_to_pandas",
+    "units_line",
     "write_atomically",
 ]
 
@@ -261,6 +262,40 @@ def json_document(meta: Mapping[str, object], key: str, payload: object) -> str:
     if key == "meta":
         raise ParameterError("key", repr(key), "a payload key other than 'meta'")
     return json_dumps({"meta": dict(meta), key: payload}) + "\n"
+
+
+def units_line(units_of: Mapping[str, str], skip: Collection[str] = ()) -> str:
+    """The line under a Markdown table that names the unit of every column.
+
+    CSV keeps its header alone (scripts read it) and JSON says the units in ``meta.units``; a
+    reader of the Markdown gets them here. Columns of one unit are named together, in the order
+    given; a unit ``"1"`` is a pure number.
+
+    Parameters
+    ----------
+    units_of : mapping of str to str
+        Column (or quantity) name to its unit, e.g. :meth:`heundisk.Table.unit` of each column.
+    skip : collection of str
+        Names that are not numbers (a kind, a flag): left out.
+
+    Examples
+    --------
+    >>> print(units_line({"theta": "rad", "b": "rad/s", "v0": "rad/s", "ratio": "1"}), end="")
+    <BLANKLINE>
+    Units: theta in rad; b, v0 in rad/s; ratio a pure number.
+    """
+    groups: dict[str, list[str]] = {}
+    for name, unit in units_of.items():
+        if name not in skip:
+            groups.setdefault(unit, []).append(name)
+    if not groups:
+        return ""
+    parts = []
+    for unit, names in groups.items():
+        many = len(names) > 1
+        what = ("pure numbers" if many else "a pure number") if unit == "1" else f"in {unit}"
+        parts.append(f"{', '.join(names)} {what}")
+    return "\nUnits: " + "; ".join(parts) + ".\n"
 
 
 def format_for_output(fmt: str | None, path: str | None, default: str = "csv") -> str:

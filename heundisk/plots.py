@@ -42,6 +42,8 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
+    from .units import Units
+
 __all__ = [
     "MARKERS",
     "PALETTE",
@@ -425,6 +427,7 @@ def table_figure(
     unit: str | None = None,
     *,
     scale: str = "auto",
+    units: Units | None = None,
     size: tuple[float, float] | None = None,
 ) -> Figure:
     """b, db/dθ or v0 of several solutions (labelled :class:`~heundisk.Table` s), readable at θ → 0.
@@ -442,11 +445,17 @@ def table_figure(
     y : {"b", "db_dtheta", "v0"}
         The column drawn.
     unit : str, optional
-        Unit of the column for the axis label (``"rad/s"``, ``"√(g/r)"``) of a state; None
-        for the basis solutions b1, b2, which are dimensionless: b = p b1 + q b2 with the
-        constants p, q carrying the unit of rate, so the axis says "per unit p, q".
+        The axis label's unit, overriding the one the tables and `units` give (kept for
+        callers; prefer `units`).
     scale : {"auto", "sin2", "symlog", "none"}
         See :data:`SCALES`.
+    units : heundisk.units.Units, optional
+        The units of the axis. Default: the tables' own (:attr:`heundisk.Table.units`, set by
+        ``solve(..., units=)``). A state's table in other units is converted: its b, db/dθ
+        and v0 are rates, multiplied by the ratio of the rate units (the system in θ is linear
+        and homogeneous). The basis solutions b1, b2 are dimensionless in every system
+        (:mod:`heundisk.units`): b = p b1 + q b2 with the constants p, q carrying the unit of
+        rate, so their axis says "per unit p, q" in any units.
     size : (float, float), optional
         Width and height in inches (default 5.0 x 3.6 for one panel, 8.4 x 3.6 for two).
 
@@ -461,6 +470,15 @@ def table_figure(
     >>> fig = table_figure([("b₁", t), ("b₂", t2)])
     >>> [ax.get_ylabel() for ax in fig.axes]
     ['precession rate b = dφ/dt (per unit p, q)', 'sin²θ · b (per unit p, q)']
+
+    A state computed dimensionless, drawn in rad/s for a disk of 5 cm radius:
+
+    >>> from heundisk import InitialState
+    >>> from heundisk.units import Units
+    >>> s = solve(Disk.thin(), ["pi/4", "pi/2"], solution=InitialState(1, 1, -2), dps=16)
+    >>> fig = table_figure([("a state", s)], units=Units.si("0.05"), scale="none")
+    >>> fig.axes[0].get_ylabel()
+    'precession rate b = dφ/dt (rad/s)'
     """
     from .errors import ParameterError
 
@@ -471,7 +489,8 @@ def table_figure(
     if not curves:
         raise ParameterError("curves", "nothing", "at least one (label, table)")
     quantity, column = QUANTITIES[y]
-    unit = unit or "per unit p, q"
+    factors, label = _table_units(curves, units)
+    unit = unit or label
     k = _POWER[y]
     power = f"sin{_SUPERSCRIPT[k]}θ · {quantity.split(' = ')[0].split()[-1]}"
     # which curves are scaled, and on which panel
@@ -492,7 +511,7 @@ def table_figure(
             solution = getattr(table, "solution", None)
             ls = "-" if solution == "regular" else "--" if solution == "log" else "-."
             xs = [float(t) for t in table.theta]
-            ys = [float(v) for v in getattr(table, column)]
+            ys = [float(v) * factors[i] for v in getattr(table, column)]
             if scaled[i]:
                 ys = [v * math.sin(x) ** k for x, v in zip(xs, ys, strict=True)]
             axs[panel_of[i]].plot(xs, ys, color=colour, ls=ls, label=label)
@@ -507,6 +526,32 @@ def table_figure(
         if two:
             panel_letters(axs)
     return fig
+
+
+def _table_units(curves: Sequence[tuple[str, Any]], units: Units | None) -> tuple[list, str]:
+    """(factor of each curve, the axis unit) of :func:`table_figure` in `units`."""
+    from .errors import ParameterError
+    from .units import Units
+
+    states = [not isinstance(getattr(t, "solution", "regular"), str) for _, t in curves]
+    if not any(states):
+        return [1.0] * len(curves), "per unit p, q"  # dimensionless in every system
+    own = [getattr(t, "units", None) or Units() for _, t in curves]
+    target = units if units is not None else next(u for u, s in zip(own, states, strict=True) if s)
+    rate = float(target.factor("rate", dps=17))
+    factors = []
+    for (label, _), u, state in zip(curves, own, states, strict=True):
+        if not state:
+            factors.append(1.0)
+            continue
+        if units is None and _units_key(u) != _units_key(target):
+            raise ParameterError(
+                "curves", f"{label!r} in {u!r}", "every state in the same units, or units="
+            )
+        # the values are rates in u: to the dimensionless convention, then to the target
+        factors.append(rate / float(u.factor("rate", dps=17)))
+    label = _pretty(target.unit("rate"))
+    return factors, label if all(states) else f"{label}; b₁, b₂ per unit p, q"
 
 
 def check_figure_path(path: str | os.PathLike[str], option: str = "--out") -> str:
@@ -578,6 +623,7 @@ def steady_figure(
     points: int = 400,
     b_max: float = 3.0,
     *,
+    units: Units | None = None,
     size: tuple[float, float] | None = None,
 ):
     r"""The stability diagram of circular rolling: b against θ, stable and unstable regions.
@@ -596,7 +642,11 @@ def steady_figure(
     points : int
         Grid points per axis.
     b_max : float
-        The b axis spans [-b_max, b_max] (units of √(g/r)).
+        The b axis spans [-b_max, b_max], in the rate unit of `units` (√(g/r) by default).
+    units : heundisk.units.Units, optional
+        The units of the axes and of the legend's critical rolling rate: SI (rad/s) or the
+        dimensionless default. The stable and unstable regions are the same set of motions in
+        any units: b in rad/s is b in √(g/r) times √(g/r).
     size : (float, float), optional
         Width and height in inches (default 6.4 x 4.6).
 
@@ -609,13 +659,25 @@ def steady_figure(
     >>> fig = steady_figure(Disk.thin(), points=40)
     >>> fig.axes[0].get_xlabel()
     'tilt θ (rad)'
+    >>> from heundisk.units import Units
+    >>> fig = steady_figure(Disk.euler_toy(), points=40, b_max=50, units=Units.si("0.0381"))
+    >>> fig.axes[0].get_ylabel()
+    'precession rate b = dφ/dt (rad/s)'
     """
+    from .errors import ParameterError
+    from .units import check_units
+
     disk = Disk.euler_toy() if disk is None else disk
+    units = check_units(units)
+    if not (math.isfinite(b_max) and b_max > 0):
+        raise ParameterError("b_max", b_max, "a finite rate > 0")
     with style():
-        return _steady_figure(disk, points, b_max, size or (6.4, 4.6))
+        return _steady_figure(disk, points, b_max, units, size or (6.4, 4.6))
 
 
-def _steady_figure(disk: Disk, points: int, b_max: float, size: tuple[float, float]) -> Figure:
+def _steady_figure(
+    disk: Disk, points: int, b_max: float, units: Units, size: tuple[float, float]
+) -> Figure:
     import numpy as np
     from matplotlib.patches import Patch
 
@@ -624,9 +686,11 @@ def _steady_figure(disk: Disk, points: int, b_max: float, size: tuple[float, flo
 
     blue, vermillion, green, black, orange = (PALETTE[i] for i in (0, 1, 2, 7, 4))
     a, bt, e = (float(q) for q in (disk.alpha, disk.beta, disk.e))
+    # computed dimensionless (r = g = 1), drawn in `units`: a rate is times `rate`
+    rate = float(units.factor("rate", dps=17))
     theta = np.linspace(0.05, np.pi / 2, points)
     # an even count keeps b = 0 (no circle) off the grid
-    b = np.linspace(-b_max, b_max, 2 * (points // 2))
+    b = np.linspace(-b_max, b_max, 2 * (points // 2)) / rate
     T, Bm = np.meshgrid(theta, b)
     A, B, C = F.steady_coefficients_np(T, a, bt, e)
     v0 = -(A * Bm**2 + C) / (B * Bm)
@@ -634,7 +698,9 @@ def _steady_figure(disk: Disk, points: int, b_max: float, size: tuple[float, flo
 
     fig, axes = new_figure(1, 1, size=size)
     ax = axes[0, 0]
-    ax.contourf(T, Bm, np.sign(w2), levels=[-2, 0, 2], colors=[vermillion, green], alpha=0.35)
+    ax.contourf(
+        T, Bm * rate, np.sign(w2), levels=[-2, 0, 2], colors=[vermillion, green], alpha=0.35
+    )
     p2, p1, p0 = F.stability_polynomial_np(theta, a, bt, e)
     disc = p1**2 - 4 * p2 * p0
     with np.errstate(invalid="ignore"):
@@ -642,19 +708,20 @@ def _steady_figure(disk: Disk, points: int, b_max: float, size: tuple[float, flo
             x = (-p1 + sign * np.sqrt(disc)) / (2 * p2)
             root = np.where((disc >= 0) & (x >= 0), np.sqrt(x), np.nan)
             for s in (1, -1):
-                (boundary,) = ax.plot(theta, s * root, color=black, lw=1.2)
+                (boundary,) = ax.plot(theta, s * rate * root, color=black, lw=1.2)
         b2, _ = F.centre_of_mass_rest_np(theta, 1.0, a, bt, e)
         rest = np.where(b2 > 0, np.sqrt(b2), np.nan)
     for s in (1, -1):
-        (cm_rest,) = ax.plot(theta, s * rest, color=blue, lw=1.2, ls="--")
+        (cm_rest,) = ax.plot(theta, s * rate * rest, color=blue, lw=1.2, ls="--")
     t_star = float(straight_rolling_tilt(disk, dps=16))
-    v_crit = float(critical_spin(disk, dps=16))
+    v_crit = float(critical_spin(disk, units=units, dps=16))
+    unit = _pretty(units.unit("rate"))
     (star,) = ax.plot([t_star], [0.0], marker="*", ms=13, color=orange, mec=black, ls="none")
     theta_axis(ax, top_degrees=True)
     ax.set(
         xlim=(theta[0], theta[-1]),  # the closed forms are sampled there, nothing beyond
         ylim=(-b_max, b_max),
-        ylabel=axis_label("precession rate b = dφ/dt", "√(g/r)"),
+        ylabel=axis_label("precession rate b = dφ/dt", unit),
     )
     # above the figure, not on the top axis's "θ (deg)" label (constrained layout places it)
     fig.suptitle(
@@ -675,7 +742,7 @@ def _steady_figure(disk: Disk, points: int, b_max: float, size: tuple[float, flo
         "boundary ω² = 0",
         "centre of mass at rest",
         f"straight rolling, tan θ = 2/e; stable for rolling rate {ABS_PSI_DOT} > "
-        f"{v_crit:.4g} √(g/r)",
+        f"{v_crit:.4g} {unit}",
     ]
     ax.legend(handles, labels, loc="lower left", frameon=True, framealpha=0.9)
     return fig
@@ -885,6 +952,7 @@ def bifurcation_figure(
     points: int = 60,
     data=None,
     *,
+    units: Units | None = None,
     size: tuple[float, float] | None = None,
 ):
     r"""The energy–momentum diagram: the steady motions as curves in the (p, q) and (p, E) planes.
@@ -905,7 +973,10 @@ def bifurcation_figure(
     points : int
         Steady motions per curve.
     data : BifurcationData, optional
-        Precomputed data (then `points` is ignored).
+        Precomputed data (then `points` is ignored, and the axes are in its units).
+    units : heundisk.units.Units, optional
+        The units of p, q and E (and of the critical rolling rate): SI (rad/s; J, or J/kg
+        without a mass) or the dimensionless default. With `data`, they must be its units.
     size : (float, float), optional
         Width and height in inches (default 7.6 x 3.9).
 
@@ -918,12 +989,19 @@ def bifurcation_figure(
     >>> fig = bifurcation_figure(Disk.thin(), points=4)
     >>> fig.axes[0].get_xlabel()
     'p (√(g/r))'
+    >>> from heundisk.units import Units
+    >>> fig = bifurcation_figure(Disk.thin(), points=4, units=Units.si("0.05"))
+    >>> fig.axes[0].get_xlabel(), fig.axes[1].get_ylabel()
+    ('p (rad/s)', 'energy E (J/kg)')
     """
+    from .errors import ParameterError
     from .integrability.bifurcation import bifurcation
 
     disk = Disk.euler_toy() if disk is None else disk
     if data is None:
-        data = bifurcation(disk, points=points, dps=12)
+        data = bifurcation(disk, points=points, units=units, dps=12)
+    elif units is not None and _units_key(units) != _units_key(data.units):
+        raise ParameterError("units", repr(units), f"the units of the data, {data.units!r}")
     with style():
         return _bifurcation_figure(data, size or (7.6, 3.9))
 
@@ -945,6 +1023,7 @@ def _bifurcation_figure(data, size: tuple[float, float]) -> Figure:
     from matplotlib.lines import Line2D
 
     disk = data.disk
+    rate, energy = _pretty(data.unit("p")), _pretty(data.unit("energy"))
     fig, axes = new_figure(1, 2, size=size)
     ax_pq, ax_pe = axes[0, 0], axes[0, 1]
     black, blue = PALETTE[7], PALETTE[0]
@@ -1016,10 +1095,10 @@ def _bifurcation_figure(data, size: tuple[float, float]) -> Figure:
         "stable, ω² > 0 (Lyapunov)",
         "unstable, ω² < 0 (dashed / dotted)",
         "rest at the straight-rolling tilt",
-        f"critical rolling rate {PSI_DOT} = {float(crit.v0):.4g} √(g/r)",
+        f"critical rolling rate {PSI_DOT} = {float(crit.v0):.4g} {rate}",
     ]
-    ax_pq.set(xlabel=axis_label("p", "√(g/r)"), ylabel=axis_label("q", "√(g/r)"))
-    ax_pe.set(xlabel=axis_label("p", "√(g/r)"), ylabel=axis_label("energy E", "M g r"))
+    ax_pq.set(xlabel=axis_label("p", rate), ylabel=axis_label("q", rate))
+    ax_pe.set(xlabel=axis_label("p", rate), ylabel=axis_label("energy E", energy))
     ax_pq.axhline(0, color="0.6", lw=0.6)
     ax_pq.axvline(0, color="0.6", lw=0.6)
     panel_letters([ax_pq, ax_pe])

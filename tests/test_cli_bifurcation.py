@@ -73,8 +73,8 @@ def test_json_has_booleans_and_the_marked_points(capsys):
     assert all(isinstance(r["stable"], bool) for r in doc["rows"])
     assert set(doc["rows"][0]) == set(COLUMNS)
     rest, crit = doc["meta"]["points"]
-    assert rest["name"].startswith("rest") and crit["name"].startswith("critical spin")
-    # the thin disk at rest upright: E = 1 (the centre at height r); the critical spin of
+    assert rest["name"].startswith("rest") and crit["name"].startswith("critical rolling rate")
+    # the thin disk at rest upright: E = 1 (the centre at height r); the critical rolling rate of
     # straight rolling of the uniform thin disk is sqrt(g/(3 r)) (the classical upright-rolling
     # condition omega^2 > g/(3r), E. J. Routh, Advanced Rigid Dynamics)
     assert mpmath.mpf(rest["energy"]) == 1
@@ -108,7 +108,8 @@ def run(*args, cwd=None):
         (["steady", "--bifurcation", "--theta", "1"], "--theta must satisfy not given with --bif"),
         (["steady", "--bifurcation", "--critical"], "not allowed with argument"),
         (["steady", "--bifurcation", "--g-over-r", "2"], "--g-over-r must satisfy not given"),
-        (["steady", "--bifurcation", "--radius", "0.04", "--g", "9.8"], "--radius must satisfy"),
+        (["steady", "--bifurcation", "--radius", "-0.04"], "--radius must satisfy"),
+        (["plot", "bifurcation", "--mass", "1"], "--radius must satisfy given with --mass"),
         (["plot", "bifurcation", "--points", "1"], "--points must satisfy an integer in [2,"),
         (["plot", "bifurcation", "--out", "b.gif"], "--out must satisfy a file name ending in"),
         (["plot", "bifurcation", "--disk", "penny"], "disk must satisfy one of"),

@@ -126,7 +126,8 @@ def test_markdown(capsys):
     lines = out.splitlines()
     assert lines[0] == "| theta | b | db_dtheta | v0 |"
     assert lines[1] == "|---|---|---|---|"
-    assert len(lines) == 3
+    # one row, a blank line, the units (tests/test_units_figures_and_markdown.py)
+    assert len(lines) == 5 and lines[3] == "" and lines[4].startswith("Units: theta in rad;")
 
 
 def test_output_file_holds_what_stdout_would(capsys, tmp_path):

@@ -12,7 +12,7 @@ import sys
 from .. import __version__
 from ..core.numbers import check_dps, to_fraction
 from ..errors import ParameterError
-from ..output import MOTION_SUMMARY_KEYS, json_cell, json_document, render
+from ..output import MOTION_SUMMARY_KEYS, json_cell, json_document, render, units_line
 from ..tilt import format_tilt
 from ..units import Units
 from .options import (
@@ -38,11 +38,12 @@ def add(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "motion",
         help="the motion of one state by quadratures: summary or time series",
-        description="Energy, turning points, kind, nutation period, precession and spin advance, "
-        "and the extremes of the contact force of one state (the summary); with --t, the "
-        "motion at those times. Dimensionless (r = g = M = 1) unless SI with --radius "
-        "[--g, default standard gravity] (rates in rad/s, times in s, lengths in m, energy in J "
-        "and forces in N with --mass; without --mass energy in J/kg and forces in M g); "
+        description="Energy, turning points, kind, nutation period, advances of the precession "
+        "and of the rolling angle (dphi, dpsi), and the extremes of the contact force of one "
+        "state (the summary); with --t, the motion at those times. Dimensionless (r = g = M = 1) "
+        "unless SI with --radius [--g, default standard gravity] (rates in rad/s, times in s, "
+        "lengths in m, energy in J and forces in N with --mass; without --mass energy in J/kg "
+        "and forces in M g); "
         "--g-over-r (deprecated) gives rates in the units in which g/r is its value.",
     )
     add_disk_options(p)
@@ -264,6 +265,10 @@ def warn(mo, units=None, series=None) -> None:
         )
 
 
+# summary quantities that are words or flags, not numbers: no unit in the Markdown
+_NOT_NUMBERS = ("kind", "lifts_off", "resonant")
+
+
 def run(args: argparse.Namespace) -> int:
     """Print (or write) the summary, or with ``--t`` the time series, of one state."""
     fmt = output_format(args, "markdown" if args.t is None else "csv")
@@ -284,7 +289,14 @@ def run(args: argparse.Namespace) -> int:
                 [k, "" if v is None else str(v).lower() if isinstance(v, bool) else v]
                 for k, v in summary.items()
             ]
-            text = render(["quantity", "value"], rows, fmt, meta)
+            columns = ["quantity", "value"]
+            if fmt == "markdown":
+                # a reader of the Markdown gets each quantity's unit beside it; the CSV keeps
+                # its two columns (scripts read them) and the JSON has meta.units
+                columns.append("unit")
+                for row in rows:
+                    row.append("" if row[0] in _NOT_NUMBERS else mo.unit(row[0]))
+            text = render(columns, rows, fmt, meta)
     else:
         from ..motion import COLUMNS
 
@@ -298,6 +310,8 @@ def run(args: argparse.Namespace) -> int:
                 "event_time": json_cell(_fmt(series.event_time, mo.dps)),
             }
         text = render(list(COLUMNS), [list(r) for r in series.rows()], fmt, meta)
+        if fmt == "markdown":
+            text += units_line({k: mo.unit(k) for k in COLUMNS})
     warn(mo, units, series)
     write_output(args, text)
     return 0

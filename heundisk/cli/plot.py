@@ -27,7 +27,6 @@ from .options import (
     solution_from_args,
     units_from_args,
 )
-from .table import si_state, to_units
 
 __all__ = ["PLOT_GRID", "PLOT_KINDS", "add", "parse_size", "parse_ylim"]
 
@@ -210,16 +209,13 @@ def _run_table(args: argparse.Namespace) -> int:
         for name in names:
             one = argparse.Namespace(**{**vars(args), "disk": preset, "solution": name})
             disk = disk_from_args(one)
-            solution = si_state(solution_from_args(one), units, dps)
-            table = solve(disk, thetas, solution=solution, method=args.method, dps=dps)
-            to_units(table, units, dps)
+            solution = solution_from_args(one)
+            table = solve(disk, thetas, solution=solution, method=args.method, dps=dps, units=units)
             label = disk.name or repr(disk)
             if isinstance(solution, str):
                 label += ", b₁" if solution == "regular" else ", b₂"
             curves.append((label, table))
-    states = not isinstance(curves[0][1].solution, str)
-    unit = units.unit("rate").replace("sqrt(g/r)", "√(g/r)") if states else None
-    fig = table_figure(curves, y=args.y, unit=unit, scale=args.scale, size=size)
+    fig = table_figure(curves, y=args.y, scale=args.scale, units=units, size=size)
     return _save(fig, args, ylims)
 
 
@@ -270,7 +266,8 @@ def _add_steady(kinds: argparse._SubParsersAction) -> None:
     add_disk_options(q)
     q.add_argument("--out", default="steady.png", help="file: .png, .pdf or .svg (steady.png)")
     q.add_argument("--points", type=int, default=400, help="grid points per axis (400)")
-    _add_figure_options(q, "6.4,4.6", "a; the default b range is -3,3")
+    _add_figure_options(q, "6.4,4.6", "a; the default b range is -3,3 in sqrt(g/r)")
+    add_units_options(q)  # the b axis and the critical rolling rate in rad/s
     q.set_defaults(handler=_run_steady)
 
 
@@ -279,11 +276,14 @@ def _run_steady(args: argparse.Namespace) -> int:
 
     _check_points(args.points, 20, 4000)
     disk = disk_from_args(args)
+    units = units_from_args(args)
     size, ylims = _figure_args(args, "a")
     check_figure_path(args.out)
-    # the stability regions are sampled over the b range shown: --ylim sets it
-    b_max = max((max(abs(lo), abs(hi)) for _, lo, hi in ylims), default=3.0)
-    fig = steady_figure(disk, points=args.points, b_max=b_max, size=size)
+    # the stability regions are sampled over the b range shown: --ylim sets it (in the axis's
+    # unit); the default is 3 sqrt(g/r) in any units
+    default = 3.0 * float(units.factor("rate", dps=17))
+    b_max = max((max(abs(lo), abs(hi)) for _, lo, hi in ylims), default=default)
+    fig = steady_figure(disk, points=args.points, b_max=b_max, units=units, size=size)
     return _save(fig, args, ylims)
 
 
@@ -303,6 +303,7 @@ def _add_bifurcation(kinds: argparse._SubParsersAction) -> None:
     )
     q.add_argument("--points", type=int, default=40, help="steady motions per curve (40)")
     _add_figure_options(q, "7.6,3.9", "a: q, b: E")
+    add_units_options(q)  # p, q in rad/s, E in J (J/kg without --mass)
     q.set_defaults(handler=_run_bifurcation)
 
 
@@ -311,9 +312,11 @@ def _run_bifurcation(args: argparse.Namespace) -> int:
 
     _check_points(args.points, 2, 10_000)
     disk = disk_from_args(args)
+    units = units_from_args(args)
     size, ylims = _figure_args(args, "ab")
     check_figure_path(args.out)
-    return _save(bifurcation_figure(disk, points=args.points, size=size), args, ylims)
+    fig = bifurcation_figure(disk, points=args.points, units=units, size=size)
+    return _save(fig, args, ylims)
 
 
 # `heundisk plot KIND`: each function adds one KIND to this list

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from .. import __version__
 from ..core.numbers import check_dps, to_fraction
 from ..errors import ParameterError
-from ..output import FORMATS, json_cell, render
+from ..output import FORMATS, json_cell, render, units_line
 from ..tilt import HALF_PI, format_tilt, read
 from .options import (
     add_disk_options,
@@ -198,19 +198,26 @@ def _bifurcation(args: argparse.Namespace, disk, units, G, meta: dict) -> int:
         raise ParameterError(
             "--theta", args.theta, "not given with --bifurcation (the tilts are the table's)"
         )
-    if units.is_si or G != 1:
+    if G != 1 and not units.is_si:
         raise ParameterError(
-            "--radius" if units.is_si else "--g-over-r",
-            args.radius if units.is_si else args.g_over_r,
-            "not given with --bifurcation (the integrals are dimensionless for now)",
+            "--g-over-r",
+            args.g_over_r,
+            "not given with --bifurcation (give --radius [--g] for SI)",
         )
     points = 24 if args.points is None else args.points
     if not 2 <= points <= 10_000:
         raise ParameterError("--points", points, "an integer in [2, 10000]")
-    data = bifurcation(disk, points=points, dps=args.dps)
+    data = bifurcation(disk, points=points, units=units, dps=args.dps)
+    if units.is_si:
+        described: object = {
+            **units.describe(),
+            **{c: data.unit(c) for c in ("b", "v0", "p", "q", "energy", "omega2")},
+        }
+    else:
+        described = "dimensionless: rates, p and q in sqrt(g/r), energy in M g r"
     meta = {
         **meta,
-        "units": "dimensionless: rates, p and q in sqrt(g/r), energy in M g r",
+        "units": described,
         "method": "steady motions from the closed forms of heundisk.equations.steady (proven "
         "stability); p, q, E from heundisk.integrals (proven balls)",
         "tilts": data.tilts,
@@ -219,5 +226,8 @@ def _bifurcation(args: argparse.Namespace, disk, units, G, meta: dict) -> int:
         ],
     }
     rows = [r.cells() for r in data.rows]
-    sys.stdout.write(render(COLUMNS, rows, args.format, meta, text_columns=("family",)))
+    text = render(COLUMNS, rows, args.format, meta, text_columns=("family",))
+    if args.format == "markdown":
+        text += units_line({c: data.unit(c) for c in COLUMNS}, skip=("family", "stable"))
+    sys.stdout.write(text)
     return 0

@@ -16,7 +16,7 @@ from .. import __version__
 from ..core.numbers import check_dps
 from ..grid import parse_grid
 from ..methods import BALL_METHODS
-from ..output import render
+from ..output import render, units_line
 from ..units import Units
 from .options import (
     add_disk_options,
@@ -31,9 +31,9 @@ from .options import (
 )
 
 if TYPE_CHECKING:
-    from ..solving.front import InitialState, Table
+    from ..solving.front import Table
 
-__all__ = ["DEFAULT_GRID", "add", "si_state", "table_text", "to_units"]
+__all__ = ["DEFAULT_GRID", "add", "table_text"]
 
 DEFAULT_GRID = "pi/36:pi/2:18"
 
@@ -106,21 +106,6 @@ def _progress(total: int):
     )
 
 
-def si_state(solution: str | InitialState, units: Units, dps: int) -> str | InitialState:
-    """The solution as given: a state in SI needs no conversion (kept for ``plot table``).
-
-    The system in θ is linear, homogeneous and free of g: a state in rad/s has its b(θ),
-    db/dθ, v0(θ) in rad/s. Pass ``units=`` to :func:`heundisk.solve` instead.
-    """
-    return solution
-
-
-def to_units(table: Table, units: Units, dps: int) -> Table:
-    """`table` labelled with `units` (no factor: see :func:`si_state`), in place."""
-    table.units = units
-    return table
-
-
 def table_text(
     disk, solution, thetas, method, dps, fmt, units=None, errors=False
 ) -> tuple[str, bool]:
@@ -184,7 +169,24 @@ def table_text(
     meta["units"] = {**units.describe(), "columns": _column_units(first)}
     if units.is_si and not isinstance(solution, str):
         meta["solution"] = {"initial_state": _state_in_units(solution, units)}
-    return render(columns, rows, fmt, meta), ok
+    text = render(columns, rows, fmt, meta)
+    if fmt == "markdown":
+        text += _markdown_units(first, columns, units)
+    return text, ok
+
+
+def _markdown_units(table: Table, columns: list[str], units: Units) -> str:
+    """The units line under a Markdown table (:func:`heundisk.output.units_line`)."""
+    # an error bound has the unit of its value; the digits of agreement are a count
+    of = {c: table.unit(c.removesuffix("_err")) for c in columns if c != "digits"}
+    if isinstance(table.solution, str):
+        # b1, b2 are the same numbers in every system; say why, not "pure numbers"
+        return (
+            "\nUnits: theta in rad; b, db_dtheta, v0 of the basis solution dimensionless in "
+            f"every unit system (a particular solution is p b1 + q b2, p and q in "
+            f"{units.unit('rate')}).\n"
+        )
+    return units_line(of)
 
 
 def _column_units(table: Table) -> dict[str, str]:

@@ -1,4 +1,4 @@
-r"""Vectorized float64 tables of b = p b1 + q b2, db/dθ and the spin v0 (numpy polynomials in θ).
+r"""Vectorized float64 tables of b = p b1 + q b2, db/dθ and the rolling rate v0 (polynomials in θ).
 
 Eq. (21), :math:`b'' + 3\cot\theta\, b' - (\gamma + \delta\cot\theta)\, b = 0`, has no singular
 point in θ but θ = kπ: around a centre θ0 in (0, π/2] its solutions are power series in
@@ -456,7 +456,7 @@ def _frobenius_table(
     """[c, c', D, D', E, F] as float64 coefficients in t, truncated for t <= tan(THETA_FROBENIUS/2).
 
     b1 = c(t), b2 = C c(t) ln t + D(t)/t² with the exact coefficients of the recurrences, and
-    the spin's series E, F of :func:`frobenius_spin_rows`; each row is cut where its remaining
+    the series E, F of v0 of :func:`frobenius_spin_rows`; each row is cut where its remaining
     terms at t_F fall below 2^-_BITS of the size of its terms (the coefficients grow at most
     like a power of k: the radius is 1, t_F ≈ 0.004).
     """
@@ -580,7 +580,7 @@ def _fraction(x: arb) -> Fraction:
 def _combine(base: dict, p: object, q: object) -> dict:
     """The tables of p b1 + q b2: the basis tables combined in float64 (one rounding more).
 
-    The constant terms (of b, db/dθ and v0 on every region, and the spin's E_0, F_2 of the
+    The constant terms (of b, db/dθ and v0 on every region, and v0's E_0, F_2 of the
     Frobenius form) are combined exactly from 106-bit values and the exact p, q, then rounded
     once: for a small β the v0 of b1 and of b2 are ~1/β, nearly constant, and a state's
     v0 = p v0_1 + q v0_2 of order 1 cancels there; the terms in y that remain are of order 1.
@@ -717,7 +717,7 @@ def _check(disk: Any, thetas: Any, q: float) -> tuple[np.ndarray, bool]:
 def evaluate_float64_spin(
     disk: Disk, thetas: Any, p: object = 1.0, q: object = 0.0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    r"""b = p·b1 + q·b2, db/dθ and the spin v0 in float64 at an array of θ in (0, π/2].
+    r"""b = p·b1 + q·b2, db/dθ and the rolling rate v0 in float64 at an array of θ in (0, π/2].
 
     Parameters
     ----------
@@ -795,7 +795,7 @@ def evaluate_float64(
 ) -> tuple[np.ndarray, np.ndarray]:
     r"""B = p·b1 + q·b2 and db/dθ in float64 at an array of θ in (0, π/2].
 
-    :func:`evaluate_float64_spin` without the spin.
+    :func:`evaluate_float64_spin` without v0.
 
     Parameters
     ----------

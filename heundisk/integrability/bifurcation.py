@@ -11,8 +11,8 @@ tabulates the steady motions of a disk as points (p, q, E) with their stability:
     :func:`heundisk.steady.from_b`): one curve per tilt.
 ``straight``
     Straight rolling, b = 0 at the straight-rolling tilt tan θ = 2/e (upright for a planar
-    disk), spin v0 ≥ 0 (:func:`heundisk.steady.straight_rolling`); stable for v0 above the
-    critical spin.
+    disk), rolling rate v0 ≥ 0 (:func:`heundisk.steady.straight_rolling`; with b = 0 it is also
+    the spin Ω3 about the axis); stable for v0 above the critical rolling rate ψ̇_c.
 ``spinning``
     The other family at the same tilt: a planar disk spinning about its vertical diameter
     (θ = π/2, v0 = 0, b > 0); for a thick disk, the circles b = −B v0/A that
@@ -21,8 +21,8 @@ tabulates the steady motions of a disk as points (p, q, E) with their stability:
 
 The two families at the straight-rolling tilt meet at the rest state b = v0 = 0 (p = q = 0,
 the centre of mass balanced over the contact); along ``straight`` the stability changes at the
-critical spin (marked in :attr:`BifurcationData.points`). The time reversal (b, v0) → (−b, −v0)
-maps (p, q) → (−p, −q) at the same E; only one half is tabulated.
+critical rolling rate (marked in :attr:`BifurcationData.points`). The time reversal
+(b, v0) → (−b, −v0) maps (p, q) → (−p, −q) at the same E; only one half is tabulated.
 
 The stability flags are the proven signs of ω² of :mod:`heundisk.steady`; E, p, q are the
 midpoints of the proven balls of :func:`heundisk.integrals`, printed to ``dps`` digits.
@@ -41,7 +41,7 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 
 import mpmath
@@ -50,12 +50,27 @@ from ..core.numbers import check_dps
 from ..errors import HeundiskError, ParameterError
 from ..parameters import Disk
 from ..state import InitialState
+from ..units import Units, check_units
 from .integrals import integrals
 
 __all__ = ["COLUMNS", "BifurcationData", "BifurcationPoint", "SteadyRow", "bifurcation"]
 
 COLUMNS = ("family", "theta", "b", "v0", "p", "q", "energy", "omega2", "stable")
 """The columns of the bifurcation table (``heundisk steady DISK --bifurcation``)."""
+
+
+# the kind (heundisk.units.KINDS) of every column; None: not a quantity
+_KINDS = {
+    "family": None,
+    "theta": "angle",
+    "b": "rate",
+    "v0": "rate",
+    "p": "rate",
+    "q": "rate",
+    "energy": "energy",
+    "omega2": "angular_accel",
+    "stable": None,
+}
 
 
 @dataclass(frozen=True)
@@ -100,14 +115,36 @@ class BifurcationData:
     points: list[BifurcationPoint]
     tilts: list[str]
     dps: int
+    units: Units = field(default_factory=Units)
+    """The units of every rate (b, v0, p, q), of ω² (their square) and of the energy."""
+
+    def unit(self, column: str) -> str:
+        """The unit of a column of :data:`COLUMNS` (and of the same field of the points).
+
+        Examples
+        --------
+        >>> from heundisk import Disk
+        >>> from heundisk.units import Units
+        >>> d = bifurcation(Disk.thin(), points=2, tilts=("pi/4",), units=Units.si("0.05"), dps=8)
+        >>> d.unit("p"), d.unit("omega2"), d.unit("energy"), d.unit("theta")
+        ('rad/s', 'rad^2/s^2', 'J/kg', 'rad')
+        """
+        if column not in _KINDS:
+            raise ParameterError("column", repr(column), "one of " + ", ".join(_KINDS))
+        kind = _KINDS[column]
+        if kind is None:
+            return "1"
+        unit = self.units.unit(self.units.resolve(kind))
+        # ω² is a squared angular frequency, as in heundisk.steady.SteadyMotion.unit
+        return "rad^2/s^2" if unit == "rad/s^2" else unit
 
 
 def _s(x: object, n: int) -> str:
     return mpmath.nstr(x, n)
 
 
-def _row(disk: Disk, family: str, m, theta: object, dps: int) -> SteadyRow:
-    I = integrals(disk, InitialState(theta, m.b, m.v0, theta_dot0=0), dps=dps)
+def _row(disk: Disk, family: str, m, theta: object, dps: int, units: Units) -> SteadyRow:
+    I = integrals(disk, InitialState(theta, m.b, m.v0, theta_dot0=0), dps=dps, units=units)
     return SteadyRow(
         family,
         _s(m.theta, dps),
@@ -133,8 +170,10 @@ class _Spin:
         return bool(self.omega2 > 0)
 
 
-def _upright_spin(disk: Disk, b: Fraction, dps: int) -> _Spin | None:
+def _upright_spin(disk: Disk, b: Fraction, dps: int, units: Units) -> _Spin | None:
     """A planar disk spinning about its vertical diameter (θ = π/2, v0 = 0 exactly), with ω².
+
+    b in the rate unit of `units`, ω² in its square (the closed form takes g/r).
 
     :func:`heundisk.steady.from_b` cannot certify v0 = 0 (an exact zero is not a ball with
     digits), so ω² comes from the same generated closed form (:mod:`heundisk.steady`'s
@@ -151,7 +190,8 @@ def _upright_spin(disk: Disk, b: Fraction, dps: int) -> _Spin | None:
             for x in (Fraction(disk.alpha), Fraction(disk.beta), Fraction(disk.e))
         )
         bb = flint.arb(flint.fmpq(b.numerator, b.denominator))
-        w2 = F.omega2_arb(flint.arb.pi() / 2, bb, flint.arb(0), flint.arb(1), a, bt, e)
+        G = flint.arb(flint.fmpq(units.g_over_r.numerator, units.g_over_r.denominator))
+        w2 = F.omega2_arb(flint.arb.pi() / 2, bb, flint.arb(0), G, a, bt, e)
         if w2.contains(0):
             return None
         with mpmath.workdps(dps):
@@ -167,8 +207,9 @@ def bifurcation(
     *,
     points: int = 24,
     tilts: tuple[str, ...] | None = None,
-    b_max: object = 4,
-    v0_max: object = 4,
+    b_max: object = None,
+    v0_max: object = None,
+    units: Units | None = None,
     dps: int = 15,
 ) -> BifurcationData:
     r"""The steady motions of `disk` with their integrals (p, q, E) and their stability.
@@ -180,9 +221,13 @@ def bifurcation(
         Steady motions per curve (each tilt of ``circles``, and ``straight``, ``spinning``).
     tilts : tuple of str, optional
         The tilts of the ``circles`` curves (default: 15°, 30°, 45°, 60°, 75°, below π/2).
-    b_max, v0_max : number or str
+    b_max, v0_max : number or str, optional
         The circles and ``spinning`` run over b ∈ (0, b_max] (circles kept while
-        |v0| ≤ v0_max); straight rolling over v0 ∈ [0, v0_max] (units of √(g/r)).
+        |v0| ≤ v0_max); straight rolling over v0 ∈ [0, v0_max], in the rate unit of `units`.
+        Default: 4 √(g/r) each (in SI, 4 √(g/r) in rad/s rounded to 12 digits).
+    units : heundisk.units.Units, optional
+        The units of the rates b, v0, p, q, of ω² (their square) and of E (J, or J/kg without
+        a mass); dimensionless by default. The motions are the same set in any units.
     dps : int
         Digits of every printed number.
 
@@ -212,6 +257,15 @@ def bifurcation(
     )
 
     check_dps(dps)
+    units = check_units(units)
+    if b_max is None or v0_max is None:
+        with mpmath.workdps(20):
+            top = mpmath.nstr(
+                4 * mpmath.sqrt(units.g_over_r.numerator) / mpmath.sqrt(units.g_over_r.denominator),
+                12,
+            )
+        b_max = top if b_max is None else b_max
+        v0_max = top if v0_max is None else v0_max
     if not isinstance(points, int) or points < 2 or points > 10_000:
         raise ParameterError("points", points, "an integer in [2, 10000]")
     bm, vm = to_fraction(b_max, "b_max"), to_fraction(v0_max, "v0_max")
@@ -226,30 +280,32 @@ def bifurcation(
     for th in tilts:
         for b in _grid(bm, points):
             try:
-                m = from_b(disk, th, b, dps=dps)
+                m = from_b(disk, th, b, units=units, dps=dps)
             except HeundiskError:
                 continue  # on the stability boundary or straight rolling: not a circle here
             if abs(m.v0) <= vm.numerator / mpmath.mpf(vm.denominator):
-                rows.append(_row(disk, "circles", m, th, dps))
+                rows.append(_row(disk, "circles", m, th, dps, units))
     for v in [Fraction(0), *_grid(vm, points)]:
         try:
-            m = straight_rolling(disk, v, dps=dps)
+            m = straight_rolling(disk, v, units=units, dps=dps)
         except HeundiskError:
-            continue  # the critical spin itself (ω² = 0)
-        rows.append(_row(disk, "straight", m, t_star, dps))
+            continue  # the critical rolling rate itself (ω² = 0)
+        rows.append(_row(disk, "straight", m, t_star, dps, units))
     for b in _grid(bm, points):
         # at the straight-rolling tilt C = 0, so v0 = -A b/B: spinning about the vertical
         # diameter (v0 = 0) for a planar disk, circles of radius |A/B| for a thick one
         try:
             spin: _Spin | SteadyMotion | None = (
-                _upright_spin(disk, b, dps) if planar else from_b(disk, t_star, b, dps=dps)
+                _upright_spin(disk, b, dps, units)
+                if planar
+                else from_b(disk, t_star, b, units=units, dps=dps)
             )
         except HeundiskError:
             continue
         if spin is not None:
-            rows.append(_row(disk, "spinning", spin, t_star, dps))
+            rows.append(_row(disk, "spinning", spin, t_star, dps, units))
     marks: list[BifurcationPoint] = []
-    rest = integrals(disk, InitialState(t_star, 0, 0, theta_dot0=0), dps=dps)
+    rest = integrals(disk, InitialState(t_star, 0, 0, theta_dot0=0), dps=dps, units=units)
     marks.append(
         BifurcationPoint(
             "rest at the straight-rolling tilt",
@@ -261,11 +317,11 @@ def bifurcation(
             _s(rest.energy, dps),
         )
     )
-    vc = critical_spin(disk, dps=dps + 10)
-    crit = integrals(disk, InitialState(t_star, 0, vc, theta_dot0=0), dps=dps)
+    vc = critical_spin(disk, units=units, dps=dps + 10)
+    crit = integrals(disk, InitialState(t_star, 0, vc, theta_dot0=0), dps=dps, units=units)
     marks.append(
         BifurcationPoint(
-            "critical spin of straight rolling",
+            "critical rolling rate of straight rolling",
             _s(mpmath.pi / 2 if planar else t_star, dps),
             "0",
             _s(vc, dps),
@@ -274,4 +330,4 @@ def bifurcation(
             _s(crit.energy, dps),
         )
     )
-    return BifurcationData(disk, rows, marks, list(tilts), dps)
+    return BifurcationData(disk, rows, marks, list(tilts), dps, units)

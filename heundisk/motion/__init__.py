@@ -13,7 +13,8 @@ Modules (each named after its concept):
 ``series``
     Trigonometric interpolation at any precision (the engine of the quadratures).
 ``quadrature``
-    Period, precession and spin advance, contact displacement, times to the turning points.
+    Period, advances of the precession Δφ and of the rolling angle Δψ, contact displacement,
+    times to the turning points.
 ``trajectory``
     The motion at given times, and the summary of a state.
 ``forces``

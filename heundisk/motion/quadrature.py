@@ -1,4 +1,4 @@
-r"""Quadratures of the nutation: period, precession and spin advance, contact displacement.
+r"""Quadratures of the nutation: period, advances Δφ (precession) and Δψ (rolling), contact shift.
 
 Between the turning points θ_min < θ_max write :math:`\theta = m + h\sin u` (m the midpoint,
 h the half-amplitude). Then :math:`\dot\theta^2 = F(\theta) = (\theta-\theta_{\min})

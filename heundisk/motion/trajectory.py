@@ -152,7 +152,7 @@ class MotionSummary(Record):
     rotation_number_phi: mpmath.mpf | None = None
     """Nutation: Δφ/2π, turns of the precession per nutation (*estimated*, as Δφ)."""
     rotation_number_psi: mpmath.mpf | None = None
-    """Nutation: Δψ/2π, turns of the spin per nutation (*estimated*, as Δψ)."""
+    """Nutation: Δψ/2π, turns of the rolling angle ψ per nutation (*estimated*, as Δψ)."""
     resonant: bool | None = None
     """Nutation: Δφ ∈ 2πZ to dps digits (:mod:`heundisk.motion.rosette`): the rosette drifts."""
     rosette_centre: mpmath.mpc | None = None
@@ -369,8 +369,13 @@ class Motion:
         >>> mo = Motion(Disk.thin(), InitialState(1, 1, -2, theta_dot0=0), units=Units.si("0.05"))
         >>> mo.unit("period"), mo.unit("energy"), mo.unit("normal_force"), mo.unit("theta")
         ('s', 'J/kg', 'M g', 'rad')
+        >>> mo.unit("contact_displacement_x1"), mo.unit("drift_velocity_x2")
+        ('m', 'm/s')
         """
         kind = OUTPUT_KINDS.get(name)
+        if kind is None and name.endswith(("_x1", "_x2")):
+            # the parts of a complex field (the contact plane's x1 + i x2) have its unit
+            kind = OUTPUT_KINDS.get(name[:-3])
         if kind is None:
             pure = ("friction_ratio_max", "lifts_off", "kind", "resonant")
             return "1" if name in pure or name.startswith("rotation_number") else "rad"

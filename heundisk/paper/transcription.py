@@ -384,7 +384,7 @@ PRINTED: list[Printed] = [
         r"\dot\psi = v_0",
         Source("§2.4", 349),
         "definition",
-        reading="Definition of v_0 (the spin rate, the generator of the SO(2) symmetry).",
+        reading="Definition of v_0 (the rolling rate ψ̇, the generator of the SO(2) symmetry).",
     ),
     Printed(
         "(8)",
