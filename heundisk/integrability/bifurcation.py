@@ -158,46 +158,6 @@ def _row(disk: Disk, family: str, m, theta: object, dps: int, units: Units) -> S
     )
 
 
-@dataclass(frozen=True)
-class _Spin:
-    theta: mpmath.mpf
-    b: mpmath.mpf
-    v0: mpmath.mpf
-    omega2: mpmath.mpf
-
-    @property
-    def stable(self) -> bool:
-        return bool(self.omega2 > 0)
-
-
-def _upright_spin(disk: Disk, b: Fraction, dps: int, units: Units) -> _Spin | None:
-    """A planar disk spinning about its vertical diameter (θ = π/2, v0 = 0 exactly), with ω².
-
-    b in the rate unit of `units`, ω² in its square (the closed form takes g/r).
-
-    :func:`heundisk.steady.from_b` cannot certify v0 = 0 (an exact zero is not a ball with
-    digits), so ω² comes from the same generated closed form (:mod:`heundisk.steady`'s
-    ``omega2_arb``) in balls; None when its sign is not decided.
-    """
-    import flint
-
-    from ..core.balls import arb_to_mpf, flint_context
-    from ..steady import _closed_forms as F
-
-    with flint_context(dps + 20):
-        a, bt, e = (
-            flint.arb(flint.fmpq(x.numerator, x.denominator))
-            for x in (Fraction(disk.alpha), Fraction(disk.beta), Fraction(disk.e))
-        )
-        bb = flint.arb(flint.fmpq(b.numerator, b.denominator))
-        G = flint.arb(flint.fmpq(units.g_over_r.numerator, units.g_over_r.denominator))
-        w2 = F.omega2_arb(flint.arb.pi() / 2, bb, flint.arb(0), G, a, bt, e)
-        if w2.contains(0):
-            return None
-        with mpmath.workdps(dps):
-            return _Spin(+(mpmath.pi / 2), +arb_to_mpf(bb), mpmath.mpf(0), +arb_to_mpf(w2))
-
-
 def _grid(top: Fraction, points: int) -> list[Fraction]:
     return [top * Fraction(j, points) for j in range(1, points + 1)]
 
@@ -249,7 +209,6 @@ def bifurcation(
     """
     from ..core.numbers import to_fraction
     from ..steady import (
-        SteadyMotion,
         critical_spin,
         from_b,
         straight_rolling,
@@ -295,15 +254,11 @@ def bifurcation(
         # at the straight-rolling tilt C = 0, so v0 = -A b/B: spinning about the vertical
         # diameter (v0 = 0) for a planar disk, circles of radius |A/B| for a thick one
         try:
-            spin: _Spin | SteadyMotion | None = (
-                _upright_spin(disk, b, dps, units)
-                if planar
-                else from_b(disk, t_star, b, units=units, dps=dps)
-            )
+            # from_b knows the planar upright's exact zeros (v0, the centre of mass at rest)
+            spin = from_b(disk, t_star, b, units=units, dps=dps)
         except HeundiskError:
-            continue
-        if spin is not None:
-            rows.append(_row(disk, "spinning", spin, t_star, dps, units))
+            continue  # on the stability boundary (omega2 = 0)
+        rows.append(_row(disk, "spinning", spin, t_star, dps, units))
     marks: list[BifurcationPoint] = []
     rest = integrals(disk, InitialState(t_star, 0, 0, theta_dot0=0), dps=dps, units=units)
     marks.append(

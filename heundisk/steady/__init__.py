@@ -259,13 +259,19 @@ class _Context:
             self.theta = theta_ball(theta, planar=disk.e == 0)
         self.A, self.B, self.C = F.steady_coefficients_arb(self.theta, self.a, self.bt, self.e)
 
-    def motion(self, b: flint.arb, v0: flint.arb) -> dict[str, flint.arb | str]:
+    def motion(
+        self, b: flint.arb, v0: flint.arb, centre_at_rest: bool = False
+    ) -> dict[str, flint.arb | str]:
+        """The steady motion's quantities as balls; `centre_at_rest`: rm = 0, known exactly."""
         w2 = F.omega2_arb(self.theta, b, v0, self.G, self.a, self.bt, self.e)
         if w2.contains(0):
             raise UndecidedSignError("omega2 vanishes: the motion lies on the stability boundary")
         if b.is_zero():
             rc: flint.arb | str = _INF
             rm: flint.arb | str = _INF
+        elif centre_at_rest:
+            # a zero that no ball certifies relatively; the caller knows it exactly
+            rc, rm = abs(v0 / b) * self.L, flint.arb(0)
         else:
             rc = abs(v0 / b) * self.L
             speed2 = F.centre_of_mass_speed_squared_arb(self.theta, b, v0, self.a, self.bt, self.e)
@@ -571,9 +577,16 @@ def from_b(
             f"(tan theta = 2/e), got theta = {_theta_text(theta)}"
         )
 
+    # A = C = 0 exactly at θ = π/2 of a planar disk (equations.steady.steady_coefficients): for
+    # every b, v0 = 0 exactly, a spin about the vertical diameter with the centre of mass at rest
+    # (in balls those zeros never certify)
+    upright = disk.e == 0 and _is_straight_tilt(disk, theta, dps + 15)
+
     def compute(work: int):
         c = _Context(disk, units, theta, work)
         bb = arb_from_fraction(bq)
+        if upright:
+            return [c.motion(bb, flint.arb(0), centre_at_rest=True)]
         v0 = -(c.A * bb**2 + c.C * c.G) / (c.B * bb)
         return [c.motion(bb, v0)]
 
