@@ -39,3 +39,16 @@ def test_every_public_function_has_a_runnable_example():
             if inspect.isfunction(obj) and ">>>" not in (obj.__doc__ or ""):
                 missing.append(f"{module.__name__}.{name}")
     assert missing == []
+
+
+def test_every_page_with_examples_is_a_doctest():
+    # a page with >>> examples that pyproject's testpaths forgot would go unchecked
+    import tomllib
+
+    opts = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["pytest"]["ini_options"]
+    collected = {p for p in opts["testpaths"] if p.endswith(".md")}
+    globs = {g.split("=", 1)[1] for g in opts["addopts"].split() if g.startswith("--doctest-glob")}
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    with_examples = {str(p.relative_to(ROOT)) for p in pages if "\n>>> " in p.read_text()}
+    assert with_examples <= collected, with_examples - collected
+    assert {Path(p).name for p in collected} <= globs, (collected, globs)
