@@ -89,8 +89,8 @@ def test_relation_holds_away_from_the_matching_point(z):
 @pytest.mark.parametrize(
     "args, name",
     [
-        ((2, 1, 1, 1, 1, "0.5"), "gamma"),
-        ((2, 1, 1, 1, "0.5", 2), "delta"),
+        ((2, 1, 1, 1, 0, "0.5"), "gamma"),  # Hl does not exist (DLMF 31.3.1)
+        ((2, 1, 1, 1, "0.5", -2), "delta"),  # nor u1 at 1
         (("0.5", 1, 1, 1, "0.5", "0.5"), "a"),
     ],
 )

@@ -230,8 +230,10 @@ def _connection(
     C = connection_matrix(*pars, dps=dps)
     meta["function"] = (
         "connection matrix C: y_j = C_1j u_1 + C_2j u_2 on (0, 1); y_1 = Hl, "
-        "y_2 = z^(1-gamma) Hl(...) at 0; u_1 = Hl(1-a, alpha beta - q; alpha, beta, delta, "
-        "gamma; 1-z), u_2 = (1-z)^(1-delta) Hl(...; 1-z) at 1 (heundisk.heun.connection)"
+        "y_2 = z^(1-gamma) Hl(...) at 0 (the logarithmic solution for gamma = 1, 2, ...); "
+        "u_1 = Hl(1-a, alpha beta - q; alpha, beta, delta, gamma; 1-z), "
+        "u_2 = (1-z)^(1-delta) Hl(...; 1-z) at 1 (logarithmic for delta = 1, 2, ...) "
+        "(heundisk.heun.connection)"
     )
     meta["branch"] = "principal powers on (0, 1)"
     names = ("u1", "u2")

@@ -358,19 +358,33 @@ def second_solution(
     bits = bits_for(dps) + 24
     for _ in range(5):
         with working_precision(bits + 16):
-            if g is not None and g >= 1:
-                y = _continued(eq, [x], bits, principal=True)
-            elif x.abs2() == 0:  # g <= 0 integer: y2(0) = 0, y2'(0) = 1 if gamma = 0
+            if x.abs2() == 0:  # g <= 0 integer: y2(0) = 0, y2'(0) = 1 if gamma = 0
                 y = (acb(0), acb(1 if g == 0 else 0))
             else:
-                eq2 = second_solution_parameters(eq)
-                h, h1 = Continuation(eq2, bits).principal(x)
-                y = _power_times(eq, x, h, h1)
+                y = second_solution_state(eq, x, bits)
             out = _finish(y[derivative], dps, real)
             if out is not None:
                 return out
         bits = int(bits * 1.6) + 64
     raise PrecisionLossError(f"y2 at z = {x} could not be certified to {dps} digits")
+
+
+def second_solution_state(eq: HeunEquation, x: Exact, bits: int) -> State:
+    """(y2, y2') at x ≠ 0 off the cuts, principal branch, as balls of about `bits` bits.
+
+    A building block inside the package (not in ``__all__``: it takes balls and bits).
+
+    The state :func:`second_solution` rounds (module docstring: logarithmic for γ = 1, 2, …,
+    a power times Hℓ otherwise); for callers that combine it with other states
+    (:func:`heundisk.heun.connection.connection_matrix`). Call it in a
+    :func:`~heundisk.core.balls.working_precision` context of a few more bits.
+    """
+    g = _integer_gamma(eq.gamma)
+    if g is not None and g >= 1:
+        return _continued(eq, [x], bits, principal=True)
+    eq2 = second_solution_parameters(eq)
+    h, h1 = Continuation(eq2, bits).principal(x)
+    return _power_times(eq, x, h, h1)
 
 
 def _continued(eq: HeunEquation, pts: list[Exact], bits: int, principal: bool) -> State:
