@@ -75,7 +75,7 @@ from ..errors import ParameterError, PrecisionLossError
 from .equation import Exact, HeunEquation
 from .series import error_ball, maclaurin_radius, maclaurin_values
 
-__all__ = ["Continuation", "plan_leg", "step_size"]
+__all__ = ["Continuation", "meets_cut", "on_segment", "plan_leg", "step_size"]
 
 _BOUND_PREC = 64
 # the far form of B: (k+1) R^-k <= C (R/λ)^-k with λ = 3/2 and C = max_k (k+1) λ^-k = 4/3
@@ -136,6 +136,40 @@ def on_segment(p: Exact, s: Exact, e: Exact) -> bool:
         return False
     t = (p - s) * d.conj()
     return 0 <= t.re <= d.abs2()
+
+
+def meets_cut(eq: HeunEquation, s: Exact, e: Exact) -> bool:
+    """Whether the closed segment [s, e] meets a cut of Hℓ, [1, ∞) or a·[1, ∞) (exactly).
+
+    Off the cuts the plane is star-shaped about 0, so a polygon from 0 that never meets them
+    carries the principal Hℓ (:func:`heundisk.heun.function.heung_path` uses this to pass
+    through 0, where Hℓ is analytic).
+
+    Examples
+    --------
+    >>> eq = HeunEquation.read(2, 1, 1, 1, "1/2", 1)
+    >>> h = Exact(Fraction(1, 2))
+    >>> meets_cut(eq, Exact(Fraction(3, 2), Fraction(1)), Exact(Fraction(3, 2), Fraction(-1)))
+    True
+    >>> meets_cut(eq, Exact(h.re, Fraction(1)), Exact(h.re, Fraction(-1)))
+    False
+    """
+    d = e - s
+    for p in (_ONE, eq.a):
+        pp = p.abs2()
+        c = _cross(d, p)
+        if c == 0:  # the leg is parallel to the ray's line
+            if _cross(s, p) == 0 and max(_dot(s, p), _dot(e, p)) >= pp:
+                return True
+            continue
+        u = _cross(p, s) / c  # s + u d lies on the line through 0 and p
+        if 0 <= u <= 1 and _dot(s + d.scale(u), p) >= pp:
+            return True
+    return False
+
+
+def _dot(u: Exact, v: Exact) -> Fraction:
+    return u.re * v.re + u.im * v.im
 
 
 def _dyadic(x: float) -> Fraction:

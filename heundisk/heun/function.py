@@ -32,7 +32,7 @@ from flint import acb
 from ..core.balls import bits_for, working_precision
 from ..core.numbers import check_dps
 from ..errors import ParameterError, PrecisionLossError
-from .continuation import Continuation, plan_leg
+from .continuation import Continuation, meets_cut, on_segment, plan_leg
 from .equation import Exact, HeunEquation, exact_complex, shown
 
 __all__ = ["heung", "heung_path"]
@@ -228,6 +228,13 @@ def heung_path(
     when every parameter and every point of the path are real (as in :func:`heung`), else
     an mpc.
 
+    The path may pass through 0 (a leg across it, or a point 0) while the continued solution
+    is still the principal Hℓ, analytic there: when the polygon since the start (or since the
+    last passage through 0) has not met a cut, [1, ∞) or a·[1, ∞) (the plane off the cuts is
+    star-shaped about 0). The continuation then starts again from 0. After a cut was met the
+    solution is in general a combination with the second solution, singular at 0: a leg
+    through 0 is refused there (go around 0 instead).
+
     Examples
     --------
     Once around z = 1 and back: the value changes (monodromy), and a path that does not wind
@@ -238,6 +245,11 @@ def heung_path(
     >>> abs(heung_path(*pars, loop) - heung(*pars, "0.5")) > 0.01
     True
     >>> abs(heung_path(*pars, ["0.3+0.3j", "0.5"]) - heung(*pars, "0.5")) < 1e-15
+    True
+
+    Through 0 and out the other side, still on the principal branch:
+
+    >>> abs(heung_path(*pars, ["0.5", "-3"]) - heung(*pars, "-3")) < 1e-14
     True
     """
     dps = check_dps(dps)
@@ -251,12 +263,39 @@ def heung_path(
         pts = pts[1:]
     if not pts:
         return _evaluate(eq, [Exact(Fraction(0))], derivative, dps)[0]
+    zero = Exact(Fraction(0))
     legs: list[Exact] = []
-    prev = Exact(Fraction(0))
+    prev = zero
     for i, p in enumerate(pts):
-        for s in eq.singular_points:
+        for s in eq.singular_points[1:]:
             if p == s:
-                raise ParameterError(f"path[{i}]", str(p), "a point other than 0, 1 and a")
+                raise ParameterError(f"path[{i}]", str(p), "a point other than 1 and a")
         legs += plan_leg(eq, prev, p)
         prev = p
-    return _evaluate(eq, [pts[-1]], derivative, dps, path=legs)[0]
+    legs = _restart_at_zero(eq, legs)
+    if not legs:  # the path ends at 0
+        return _evaluate(eq, [zero], derivative, dps)[0]
+    return _evaluate(eq, [legs[-1]], derivative, dps, path=legs)[0]
+
+
+def _restart_at_zero(eq: HeunEquation, legs: list[Exact]) -> list[Exact]:
+    """The waypoints after the last passage through 0, where Hℓ is principal (else refused)."""
+    zero = Exact(Fraction(0))
+    out: list[Exact] = []
+    prev, clean = zero, True  # clean: no cut met since 0
+    for w in legs:
+        if prev != zero and on_segment(zero, prev, w):
+            if not clean or meets_cut(eq, prev, zero):
+                raise ParameterError(
+                    "path",
+                    f"a leg from {prev} to {w} through 0",
+                    "legs through 0 only while the path has met no cut of Hl since 0 "
+                    "(after a cut the solution may be singular at 0: go around 0)",
+                )
+            out, prev, clean = [], zero, True  # Hl is principal at 0: start again from there
+            if w == zero:
+                continue
+        clean = clean and not meets_cut(eq, prev, w)
+        out.append(w)
+        prev = w
+    return out
