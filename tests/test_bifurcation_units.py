@@ -93,4 +93,5 @@ def test_steady_bifurcation_takes_the_radius(capsys):
     assert rest["energy"] == 1.0  # the thin disk upright at rest: E = g r = 1 J/kg here
     assert main([*argv, "--radius", "0.1", "--g", "10", "--format", "markdown"]) == 0
     line = capsys.readouterr().out.splitlines()[-1]
-    assert line == "Units: theta in rad; b, v0, p, q in rad/s; energy in J/kg; omega2 in rad^2/s^2."
+    assert line == "Units: theta in rad; b, v0, p, q in rad/s; energy in J/kg; omega2 in 1/s^2."
+    assert doc["meta"]["units"]["omega2"] == "1/s^2"  # as steady's other modes say

@@ -208,10 +208,12 @@ def _bifurcation(args: argparse.Namespace, disk, units, G, meta: dict) -> int:
     if not 2 <= points <= 10_000:
         raise ParameterError("--points", points, "an integer in [2, 10000]")
     data = bifurcation(disk, points=points, units=units, dps=args.dps)
+    # omega2 as in the rest of `steady` (1/s^2 in SI; rad^2/s^2 is the same unit)
+    of = {c: "1/s^2" if c == "omega2" and units.is_si else data.unit(c) for c in COLUMNS}
     if units.is_si:
         described: object = {
             **units.describe(),
-            **{c: data.unit(c) for c in ("b", "v0", "p", "q", "energy", "omega2")},
+            **{c: of[c] for c in ("b", "v0", "p", "q", "energy", "omega2")},
         }
     else:
         described = "dimensionless: rates, p and q in sqrt(g/r), energy in M g r"
@@ -228,6 +230,6 @@ def _bifurcation(args: argparse.Namespace, disk, units, G, meta: dict) -> int:
     rows = [r.cells() for r in data.rows]
     text = render(COLUMNS, rows, args.format, meta, text_columns=("family",))
     if args.format == "markdown":
-        text += units_line({c: data.unit(c) for c in COLUMNS}, skip=("family", "stable"))
+        text += units_line(of, skip=("family", "stable"))
     sys.stdout.write(text)
     return 0
