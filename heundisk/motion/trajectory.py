@@ -483,6 +483,7 @@ class Motion:
                 N, ratio = self._steady_forces()
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
+                out.update(self._steady_rosette())
             elif tp.kind == "reaches_upright":
                 parts: list = []
                 t_end, states = time_to_end(self.pot, tp, dps, guard=2, parts=parts)
@@ -634,6 +635,26 @@ class Motion:
         )
         errors["rosette_centre"] = r.error
         return out
+
+    def _steady_rosette(self) -> dict:
+        """The mean precession, rosette and drift of a steady motion: exact, from the state.
+
+        ẋ = −v0 e^{iφ} with φ = b t: for b ≠ 0 the contact point runs round the circle of
+        centre c = −i v0/b through the origin (the rosette is that circle: |c| = contact_radius),
+        with no drift; for b = 0 (straight rolling) it drifts with −v0 along x1. Lengths in r
+        here (the caller scales them).
+        """
+        with mpmath.workdps(self.dps + 10):
+            b, v = (mpf_from_fraction(q) for q in (self.state.b0, self.state.v0))
+            if b == 0:
+                return {"mean_precession": mpmath.mpf(0), "drift_velocity": mpmath.mpc(-v)}
+            c = mpmath.mpc(0, -v / b)
+            return {
+                "mean_precession": b,
+                "rosette_centre": c,
+                "rosette_radius": abs(c),
+                "drift_velocity": mpmath.mpc(0),
+            }
 
     def _forces_along(self, pieces):
         from .forces import contact_forces, extremum_along
