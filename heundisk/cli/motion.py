@@ -246,7 +246,12 @@ def warn(mo, units=None, series=None) -> None:
     if series is not None and series.event_time is not None:
         # a time series of a thick disk that reaches the upright, or of a disk that falls
         # flat, stops at the event
-        where = "reaches theta = pi/2" if s.kind == "reaches_upright" else "lies flat (theta = 0)"
+        if s.kind == "reaches_upright":
+            where = "reaches theta = pi/2"
+        elif s.theta_max is None:  # the end is the upper side: a planar disk onto its other face
+            where = "lies flat on its other face (theta = pi)"
+        else:
+            where = "lies flat (theta = 0)"
         print(
             f"heundisk: note: the disk {where} at t = "
             f"{mpmath.nstr(series.event_time, s.dps)}; the series stops there",

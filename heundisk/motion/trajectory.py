@@ -514,6 +514,17 @@ class Motion:
                 N = floor(N, path_size(self.pot, states, self._work), dps)
                 ratio = floor_ratio(ratio, dps)
                 out.update(normal_force_min=N, friction_ratio_max=ratio, lifts_off=bool(N < 0))
+                mirror = self._mirror()
+                if mirror is not None:
+                    # the fall onto the other face is the fall to θ = 0 seen with e3 reversed:
+                    # its time to the end and its forces (with the θ -> 0 limit) are the mirror's
+                    m = mirror.summary()
+                    out.update(
+                        time_to_flat=m.time_to_flat,
+                        normal_force_min=m.normal_force_min,
+                        friction_ratio_max=m.friction_ratio_max,
+                        lifts_off=m.lifts_off,
+                    )
             # lengths, energies and forces in the caller's units (rates and times are so by g/r)
             L, F = self._scale("length", dps + 10), self._scale("force", dps + 10)
             for key in ("contact_displacement", "rosette_centre", "rosette_radius"):
@@ -740,15 +751,16 @@ class Motion:
             For a thick disk that reaches θ = π/2 (kind ``reaches_upright``) only the times
             t ≤ ``event_time`` have rows: the model ends there (the second rim touches down),
             and ``event_time`` says where. Likewise for a disk with b0 = v0 = 0 that falls flat
-            (kind ``falls_flat``): rows up to θ = 0 at ``event_time`` = ``time_to_flat``.
+            (kind ``falls_flat``): rows up to θ = 0 at ``event_time`` = ``time_to_flat`` (for a
+            planar disk falling onto its other face, up to θ = π: the mirror image's rows).
 
         Raises
         ------
         ParameterError
             For a negative or non-finite time.
         MotionKindError
-            For a motion of kind ``falls_flat`` other than b ≡ 0 towards θ = 0 (towards θ -> π,
-            or b ≢ 0: its time series is not computed).
+            For a motion of kind ``falls_flat`` with b0 or v0 ≠ 0 (its time series is not
+            computed).
         """
         from ..core.numbers import to_fraction
 
@@ -787,14 +799,20 @@ class Motion:
                 cols, kept, event = self._event_series(tau)
                 ts = [ts[i] for i in kept]
                 event_time = event / s
+            elif (mirror := self._mirror()) is not None and mirror._flat_time() is not None:
+                image = mirror.at(list(times))
+                cols = dict(image.columns)
+                with mpmath.workdps(work):
+                    for key in ("theta_dot", "psi", "psi_dot"):
+                        cols[key] = [-x for x in cols[key]]
+                    cols["theta"] = [mpmath.pi - x for x in cols["theta"]]
+                return TimeSeries(cols, dps, image.event_time, meta=self._meta())
             else:
                 # a valid request this code cannot answer: a result it cannot give (exit 1 on
                 # the command line), not bad input
                 why = (
-                    "the way to theta -> pi (a planar disk falling onto its other face) is not "
-                    "integrated"
-                    if tp.theta_end != 0
-                    else "only a disk with b0 = v0 = 0 is followed to theta = 0"
+                    "only a disk with b0 = v0 = 0 is followed to the end (theta = 0, or theta = "
+                    "pi for a planar disk)"
                 )
                 raise MotionKindError(
                     f"no time series for a motion of kind {tp.kind}: {why}; the summary gives "
@@ -810,6 +828,36 @@ class Motion:
         return TimeSeries(
             {c: cols[c] for c in (*COLUMNS, *RATES)}, dps, event_time, meta=self._meta()
         )
+
+    def _mirror(self) -> Motion | None:
+        """The mirror image of a planar disk falling towards θ = π, else None.
+
+        The half-turn about a diameter is a symmetry of a planar disk that reverses its axis e3:
+        the motion (θ, θ̇, b, v0) is the motion (π − θ, −θ̇, b, −v0) seen from the other face
+        (``tests/test_steady_planar_domain.py`` checks the symmetry of the equations). The
+        image falls towards θ = 0, which this module integrates; φ, the contact point and the
+        forces are the same, ψ changes sign.
+        """
+        tp = self._turning()
+        if self.disk.e != 0 or tp.kind != "falls_flat" or not tp.upward:
+            return None
+        if getattr(self, "_mirrored", None) is None:
+            from ..tilt import exact_form
+
+            form = exact_form(self.state.theta0)
+            affine = None if form is None else form.affine()
+            if affine is None:  # θ0 not of the form a + k π: no exact image
+                return None
+            a, k = affine
+            td = self.state.theta_dot0
+            image = InitialState(
+                f"({1 - k})*pi-({a})",
+                self.state.b0,
+                -self.state.v0,
+                theta_dot0=None if td is None else -td,
+            )
+            self._mirrored = Motion(self.disk, image, units=self.units, dps=self.dps)
+        return self._mirrored
 
     def _flat_time(self):
         """``time_to_flat`` of a disk that falls flat to θ = 0 with b ≡ 0, else None."""
