@@ -388,8 +388,8 @@ def evaluate(
     theta0 : str, number, mpf or SeedPoint
         Where the state is given; a :class:`SeedPoint` (from :func:`seed`) means b1 or b2.
     b0, v00 : number, str, Fraction, mpf or flint.arb
-        Precession rate b = dφ/dt and spin v0 = dψ/dt at `theta0`, taken as exact (an arb as the
-        enclosure it is).
+        Precession rate b = dφ/dt and rolling rate v0 = dψ/dt at `theta0`, taken as exact (an
+        arb as the enclosure it is).
     dps : int
         Digits wanted; every returned digit is proven by the balls (else raises).
     initial_digits : int, optional
@@ -519,7 +519,7 @@ def evaluate_float64(
     thetas : array of float
         Tilts in (0, π/2].
     theta0, b0, v00 : float
-        The state: tilt, precession rate, spin.
+        The state: tilt, precession rate, rolling rate.
     rtol : float
         Relative tolerance of the steps (the absolute one is ``rtol * 1e-6 * |state|``); the
         default is close to the smallest DOP853 accepts (100 machine epsilons). Towards θ = 0

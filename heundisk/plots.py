@@ -112,6 +112,40 @@ def style() -> Iterator[None]:
         yield
 
 
+# the width and height of a figure in inches, and the resolution of a PNG, as the CLI's
+# --size and --dpi allow them: matplotlib fails deep inside on a zero size or dpi
+_SIZE_RANGE = (1.0, 50.0)
+_DPI_RANGE = (20, 2400)
+
+
+def _check_size(size: object, name: str = "size") -> tuple[float, float] | None:
+    """`size` as (width, height) in inches, each in [1, 50], or None (the default).
+
+    Raises
+    ------
+    ParameterError
+        For anything else, naming `name` (matplotlib would fail deep inside on a zero size).
+
+    Examples
+    --------
+    >>> _check_size((7, 4.5))
+    (7.0, 4.5)
+    """
+    from .errors import ParameterError
+
+    if size is None:
+        return None
+    low, high = _SIZE_RANGE
+    allowed = f"(width, height) in inches, each in [{low:g}, {high:g}]"
+    try:
+        w, h = (float(x) for x in size)  # type: ignore[attr-defined]
+    except (TypeError, ValueError):
+        raise ParameterError(name, repr(size), allowed) from None
+    if isinstance(size, str) or not (low <= w <= high and low <= h <= high):
+        raise ParameterError(name, repr(size), allowed)
+    return (w, h)
+
+
 def new_figure(nrows: int = 1, ncols: int = 1, size: tuple[float, float] = (6.4, 4.2)):
     """A styled Figure (not attached to pyplot) and its axes, an array of shape (nrows, ncols).
 
@@ -127,7 +161,7 @@ def new_figure(nrows: int = 1, ncols: int = 1, size: tuple[float, float] = (6.4,
     import numpy as np
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=size, layout="constrained")
+    fig = Figure(figsize=_check_size(size), layout="constrained")
     axes = np.asarray(fig.subplots(nrows, ncols, squeeze=False))
     for i, ax in enumerate(axes.ravel()):
         ax.set_label(f"({chr(ord('a') + i)})")  # the panel's name for apply_ylim
@@ -296,6 +330,7 @@ def planar_figure(
     >>> [ax.get_xlabel() for ax in fig.axes][:4]
     ['tilt θ (rad)', 'tilt θ (rad)', 'tilt θ (rad)', 'tilt θ (rad)']
     """
+    size = _check_size(size)
     with style():
         return _planar_figure(points, digits_dps, digits_points, size or (7.2, 5.6))
 
@@ -481,13 +516,25 @@ def table_figure(
     'precession rate b = dφ/dt (rad/s)'
     """
     from .errors import ParameterError
+    from .solving.table import Float64Table, Table
 
     if y not in QUANTITIES:
-        raise ParameterError("--y", y, "one of " + ", ".join(QUANTITIES))
+        raise ParameterError("y", y, "one of " + ", ".join(QUANTITIES))
     if scale not in SCALES:
-        raise ParameterError("--scale", scale, "one of " + ", ".join(SCALES))
+        raise ParameterError("scale", scale, "one of " + ", ".join(SCALES))
+    size = _check_size(size)
     if not curves:
         raise ParameterError("curves", "nothing", "at least one (label, table)")
+    for curve in curves:
+        if not (
+            isinstance(curve, tuple | list)
+            and len(curve) == 2
+            and isinstance(curve[0], str)
+            and isinstance(curve[1], Table | Float64Table)
+        ):
+            raise ParameterError(
+                "curves", repr(curve)[:60], "(label, table) pairs: a str and a result of solve"
+            )
     quantity, column = QUANTITIES[y]
     factors, label = _table_units(curves, units)
     unit = unit or label
@@ -591,7 +638,8 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: float | None 
     Raises
     ------
     ParameterError
-        On an unknown extension or an unwritable path (naming ``--out``).
+        On an unknown extension or an unwritable path (naming ``--out``), or a `dpi` outside
+        [20, 2400].
 
     Examples
     --------
@@ -605,6 +653,16 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], *, dpi: float | None 
     b'%PDF'
     """
     ext = check_figure_path(path)
+    if dpi is not None:
+        low, high = _DPI_RANGE
+        if (
+            isinstance(dpi, bool)
+            or not isinstance(dpi, int | float)
+            or not (math.isfinite(dpi) and low <= dpi <= high)
+        ):
+            from .errors import ParameterError
+
+            raise ParameterError("dpi", repr(dpi), f"a number in [{low}, {high}]")
     metadata = {
         "png": {"Software": None},
         "pdf": {"CreationDate": None, "Producer": None, "Creator": None},
@@ -669,6 +727,7 @@ def steady_figure(
 
     disk = Disk.euler_toy() if disk is None else disk
     units = check_units(units)
+    size = _check_size(size)
     if not (math.isfinite(b_max) and b_max > 0):
         raise ParameterError("b_max", b_max, "a finite rate > 0")
     with style():
@@ -814,9 +873,10 @@ def motion_figure(
     points : int
         Times sampled.
     units : heundisk.units.Units, optional
-        SI :class:`~heundisk.units.Units`: the axes in s, rad/s, m and N (M g without a mass).
-        The motion must have been built with ``g_over_r`` = g/r in s⁻² (as ``heundisk plot
-        motion --radius --g`` does); otherwise ParameterError.
+        The units of the axes. A Motion built with ``units=`` is drawn in its own units (in SI:
+        s, rad/s, m, and N with a mass, else M g); `units`, if given, must be the same. For a
+        Motion built with the deprecated ``g_over_r`` = g/r in s⁻², SI `units` give the axes
+        in s, rad/s, m and N; any other mismatch is a ParameterError.
     size : (float, float), optional
         Width and height in inches (default 8.4 x 7.2).
 
@@ -836,6 +896,11 @@ def motion_figure(
     >>> panels["(c)"].get_ylabel().startswith("rolling rate")
     True
     """
+    from .units import check_units
+
+    size = _check_size(size)
+    if units is not None:
+        units = check_units(units)
     kinds, metres, newtons = _motion_units(motion, units)
     with style():
         return _motion_figure(motion, periods, points, kinds, metres, newtons, size or (8.4, 7.2))
@@ -998,6 +1063,7 @@ def bifurcation_figure(
     from .integrability.bifurcation import bifurcation
 
     disk = Disk.euler_toy() if disk is None else disk
+    size = _check_size(size)
     if data is None:
         data = bifurcation(disk, points=points, units=units, dps=12)
     elif units is not None and _units_key(units) != _units_key(data.units):

@@ -4,10 +4,12 @@ The results are :class:`~heundisk.Table` and :class:`~heundisk.solving.table.Flo
 (:func:`heundisk.solve`), :class:`~heundisk.motion.TimeSeries` and
 :class:`~heundisk.motion.MotionSummary` (:class:`heundisk.motion.Motion`),
 :class:`~heundisk.steady.SteadyMotions` and :class:`~heundisk.steady.SteadyMotion`
-(:mod:`heundisk.steady`). Each one has
+(:mod:`heundisk.steady`), :class:`~heundisk.integrability.Integrals`
+(:func:`heundisk.integrals`). Each one has
 
 ``len(r)``
-    The number of rows. A *record* (one steady motion, a motion's summary) is one row.
+    The number of rows. A *record* (one steady motion, a motion's summary, the integrals of a
+    state) is one row.
 ``r.column_names``
     The names of its columns, in order (the CSV columns of the command that prints it).
 ``r.theta``, ``r.b``, ...

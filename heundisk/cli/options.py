@@ -261,7 +261,7 @@ def add_state_options(p: argparse.ArgumentParser, required: bool) -> None:
     >>> p.parse_args(["--theta-dot0", "-1e-3"]).theta_dot0
     '-1e-3'
     """
-    g = p.add_argument_group("state (rates in sqrt(g/r) unless --g-over-r is given)")
+    g = p.add_argument_group("state (rates in sqrt(g/r), or in rad/s with --radius)")
     helps = {
         "--theta0": "tilt of the axis from the vertical (pi/2 upright)",
         "--theta-dot0": "tilt rate dtheta/dt",

@@ -44,15 +44,16 @@ def _check_points(points: int, low: int, high: int) -> None:
         raise ParameterError("--points", points, f"an integer in [{low}, {high}]")
 
 
-def _number(text: str, option: str, allowed: str) -> float:
+def _number(text: str, option: str, allowed: str, whole: str) -> float:
+    """`text`, one part of the option's value `whole` (echoed whole in the error), as a float."""
     import math
 
     try:
         x = float(text)
     except ValueError:
-        raise ParameterError(option, text, allowed) from None
+        raise ParameterError(option, whole, allowed) from None
     if not math.isfinite(x):
-        raise ParameterError(option, text, allowed)
+        raise ParameterError(option, whole, allowed)
     return x
 
 
@@ -71,7 +72,7 @@ def parse_ylim(text: str) -> tuple[str | None, float, float]:
     parts = rest.split(",")
     if len(parts) != 2:
         raise ParameterError("--ylim", text, allowed)
-    low, high = (_number(x, "--ylim", allowed) for x in parts)
+    low, high = (_number(x, "--ylim", allowed, text) for x in parts)
     if not low < high:
         raise ParameterError("--ylim", text, allowed)
     return (panel.lower() or None, low, high)
@@ -89,7 +90,7 @@ def parse_size(text: str) -> tuple[float, float]:
     parts = text.replace("x", ",").split(",")
     if len(parts) != 2:
         raise ParameterError("--size", text, allowed)
-    w, h = (_number(x, "--size", allowed) for x in parts)
+    w, h = (_number(x, "--size", allowed, text) for x in parts)
     if not (1 <= w <= 50 and 1 <= h <= 50):
         raise ParameterError("--size", text, allowed)
     return (w, h)

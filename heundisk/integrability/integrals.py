@@ -49,6 +49,7 @@ from ..core.balls import arb_from_fraction, arb_to_mpf, digits_of, flint_context
 from ..core.numbers import check_dps
 from ..errors import ParameterError, PrecisionLossError
 from ..parameters import Disk
+from ..results import Record
 from ..state import InitialState
 from ..units import Units, check_units
 
@@ -60,9 +61,13 @@ UNITS = {"energy": "M g r", "p": "sqrt(g/r)", "q": "sqrt(g/r)"}
 _ATTEMPTS = 4
 
 
-@dataclass(frozen=True)
-class Integrals:
+@dataclass(frozen=True, repr=False)
+class Integrals(Record):
     """E, p, q of one state, each correct to ``dps`` significant digits (from proven balls).
+
+    A one-row result of the protocol of :mod:`heundisk.results` (columns ``energy, p, q``:
+    ``len``, ``to_numpy``, ``to_pandas`` with the provenance in ``DataFrame.attrs``); its repr
+    shows each number at ``dps`` digits.
 
     Attributes
     ----------
@@ -81,6 +86,26 @@ class Integrals:
     balls: tuple[Any, Any, Any]
     dps: int
     units: dict[str, str]
+
+    _decimal_floats = True  # stored rounded to dps in binary (heundisk.results)
+
+    @property
+    def column_names(self) -> tuple[str, ...]:
+        """``("energy", "p", "q")``."""
+        return ("energy", "p", "q")
+
+    def unit(self, column: str) -> str:
+        """The unit of ``energy``, ``p`` or ``q`` (those of ``units=``)."""
+        if column not in self.units:
+            raise ParameterError("column", repr(column), "one of " + ", ".join(self.units))
+        return self.units[column]
+
+    def provenance(self) -> dict[str, object]:
+        """dps, guarantee (proven) and the units of each column: ``DataFrame.attrs``."""
+        return {"dps": self.dps, "guarantee": "proven", "units": dict(self.units)}
+
+    def _repr_fields(self) -> dict[str, object]:
+        return {"energy": self.energy, "p": self.p, "q": self.q, "dps": self.dps}
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON contract: ``energy``, ``p``, ``q`` (strings of ``dps`` digits), and more.

@@ -66,7 +66,7 @@ class BasisValues:
 
 @dataclass(frozen=True)
 class StateValues:
-    """Ball enclosures of a particular solution b and its spin v0 at one tilt.
+    """Ball enclosures of a particular solution b and its rolling rate v0 at one tilt.
 
     db/dθ is not part of the contract: the front end takes it from (17) in balls, the same way
     for every method.

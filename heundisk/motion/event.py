@@ -21,8 +21,8 @@ dt/dσ, b dt/dσ, v0 dt/dσ, the contact velocity :math:`-v_0 e^{i\varphi}\,dt/d
 interpolated at the Chebyshev–Lobatto points :math:`\sigma_j = \cos(j\pi/N)` (coefficients by a
 DCT through :func:`heundisk.motion.series.fft`; the tilts at ±σ coincide and are sampled once in
 one :func:`heundisk.solve` call per level) and integrated term by term, so t(σ), φ(σ), ψ(σ)
-and x(σ) are Chebyshev series. N doubles from 16 to 2048 until the time, precession, spin and
-contact displacement of the whole way agree between N/2 and N to 10^-(dps+2) of their size
+and x(σ) are Chebyshev series. N doubles from 16 to 2048 until the time, precession, rolling
+angle and contact displacement of the whole way agree between N/2 and N to 10^-(dps+2) of their size
 (*estimated*), else :class:`~heundisk.errors.PrecisionLossError`. A time t is found by Newton's
 method safeguarded by bisection on t(σ) (dt/dσ > 0).
 """

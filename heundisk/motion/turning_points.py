@@ -14,7 +14,7 @@ doubling with each step, to ``digits`` digits. The quadratures need about twice 
 of their result (an endpoint error ε changes them by about √ε), see
 :mod:`heundisk.motion.quadrature`.
 
-A nearly steady state (θ̇0 = 0, U'(θ0) small: a steady state rounded, or a huge spin whose
+A nearly steady state (θ̇0 = 0, U'(θ0) small: a steady state rounded, or a huge rolling rate whose
 gyroscopic stiffness makes U'' large) has its other turning point closer to θ0 than the
 scan's first node: it is placed from U'/U'' at θ0 (θ0 − 2U'/U''), its bracket certified at
 2 log10(1/amplitude) more digits, and the roots carry log10(θ0/amplitude) more digits, so that

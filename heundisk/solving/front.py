@@ -335,7 +335,7 @@ def solve(
     dps: int | None = 16,
     units: Units | None = None,
 ) -> Table | Float64Table:
-    """Evaluate a solution of Eq. (21) and its spin v0 on a grid of tilts.
+    """Evaluate a solution of Eq. (21) and its rolling rate v0 on a grid of tilts.
 
     Parameters
     ----------
