@@ -5,7 +5,9 @@ The results are :class:`~heundisk.Table` and :class:`~heundisk.solving.table.Flo
 :class:`~heundisk.motion.MotionSummary` (:class:`heundisk.motion.Motion`),
 :class:`~heundisk.steady.SteadyMotions` and :class:`~heundisk.steady.SteadyMotion`
 (:mod:`heundisk.steady`), :class:`~heundisk.integrability.Integrals`
-(:func:`heundisk.integrals`). Each one has
+(:func:`heundisk.integrals`) and
+:class:`~heundisk.integrability.bifurcation.BifurcationData` (its text cells read as numbers).
+Each one has
 
 ``len(r)``
     The number of rows. A *record* (one steady motion, a motion's summary, the integrals of a

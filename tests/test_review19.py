@@ -119,3 +119,23 @@ def test_cli_ylim_and_size_echo_the_whole_value():
         parse_ylim("a:1,x")
     with pytest.raises(ParameterError, match=r"got 3,inf$"):
         parse_size("3,inf")
+
+
+def test_bifurcation_data_follows_the_result_protocol():
+    pytest.importorskip("pandas")
+    from heundisk.integrability.bifurcation import COLUMNS, bifurcation
+
+    d = bifurcation(Disk.thin(), points=2, tilts=("pi/4",), dps=10)
+    assert len(d) == len(d.rows) > 0 and d.column_names == COLUMNS
+    a = d.to_numpy()  # every column but the text column family
+    assert a.shape == (len(d), len(COLUMNS) - 1) and a.dtype.kind == "f"
+    df = d.to_pandas()
+    assert list(df.columns) == list(COLUMNS) and df["energy"].dtype.kind == "f"
+    assert df.attrs["guarantee"] == "proven" and df.attrs["tilts"] == ["pi/4"]
+    # the thin disk at rest upright (straight family, v0 = 0): its centre of mass at height r,
+    # E = M g r, i.e. 1 (closed form); p = q = 0
+    (rest,) = [row for row in d if row.family == "straight" and float(row.v0) == 0]
+    assert (float(rest.energy), float(rest.p), float(rest.q)) == (1.0, 0.0, 0.0)
+    (row,) = df[(df["family"] == "straight") & (df["v0"] == 0)].to_dict("records")
+    assert row["energy"] == 1.0 and row["stable"] == rest.stable
+    assert "'" not in repr(d).splitlines()[1]  # the cells shown as printed, not as str reprs

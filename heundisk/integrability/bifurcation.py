@@ -49,6 +49,7 @@ import mpmath
 from ..core.numbers import check_dps
 from ..errors import HeundiskError, ParameterError
 from ..parameters import Disk
+from ..results import Rows, rows_text, units_description
 from ..state import InitialState
 from ..units import Units, check_units
 from .integrals import integrals
@@ -106,9 +107,22 @@ class BifurcationPoint:
     energy: str
 
 
-@dataclass(frozen=True)
-class BifurcationData:
-    """The steady motions of one disk as a table, and the marked points."""
+@dataclass(frozen=True, repr=False)
+class BifurcationData(Rows):
+    """The steady motions of one disk as a table, and the marked points.
+
+    A table of the result protocol of :mod:`heundisk.results`: one row per steady motion, the
+    columns :data:`COLUMNS` (``len``, iteration, ``to_numpy`` without the text column
+    ``family``, ``to_pandas`` with the provenance in ``DataFrame.attrs``). The values are the
+    printed ``dps``-digit decimals of :attr:`rows`.
+
+    Examples
+    --------
+    >>> from heundisk import Disk
+    >>> d = bifurcation(Disk.thin(), points=2, tilts=("pi/4",), dps=8)
+    >>> len(d), d.to_numpy().shape, list(d.to_pandas().columns[:3])
+    (7, (7, 8), ['family', 'theta', 'b'])
+    """
 
     disk: Disk
     rows: list[SteadyRow]
@@ -117,6 +131,34 @@ class BifurcationData:
     dps: int
     units: Units = field(default_factory=Units)
     """The units of every rate (b, v0, p, q), of ω² (their square) and of the energy."""
+
+    text_columns = frozenset({"family"})
+
+    @property
+    def column_names(self) -> tuple[str, ...]:
+        """:data:`COLUMNS`."""
+        return COLUMNS
+
+    def _column(self, name: str) -> list:
+        return [getattr(r, name) for r in self.rows]
+
+    def provenance(self) -> dict[str, object]:
+        """Disk, dps, guarantee (proven), units, the tilts of the circles: ``DataFrame.attrs``."""
+        return {
+            "disk": self.disk.describe(),
+            "dps": self.dps,
+            "guarantee": "proven",
+            "units": units_description(self.units),
+            "tilts": list(self.tilts),
+        }
+
+    def _row_text(self, i: int) -> tuple[str, ...]:
+        # the cells are already the printed decimals: shown as they are, not as str reprs
+        return tuple(str(getattr(self.rows[i], c)) for c in COLUMNS)
+
+    def _header(self) -> str:
+        disk = repr(self.disk.name) if self.disk.name else repr(self.disk)
+        return f"BifurcationData(disk={disk}, dps={self.dps}, {rows_text(len(self))})"
 
     def unit(self, column: str) -> str:
         """The unit of a column of :data:`COLUMNS` (and of the same field of the points).
