@@ -139,3 +139,16 @@ def test_bifurcation_data_follows_the_result_protocol():
     (row,) = df[(df["family"] == "straight") & (df["v0"] == 0)].to_dict("records")
     assert row["energy"] == 1.0 and row["stable"] == rest.stable
     assert "'" not in repr(d).splitlines()[1]  # the cells shown as printed, not as str reprs
+
+
+def test_integrals_markdown_names_its_units(capsys):
+    from heundisk.cli import main
+
+    state = ["--theta0", "1", "--theta-dot0", "0.5", "--b0", "-1/3", "--v0", "-2", "--dps", "8"]
+    assert main(["integrals", *state, "--format", "markdown"]) == 0
+    assert capsys.readouterr().out.endswith("\nUnits: energy in M g r; p, q in sqrt(g/r).\n")
+    si = ["--radius", "0.0381", "--mass", "0.2"]
+    assert main(["integrals", *state, *si, "--format", "markdown"]) == 0
+    assert capsys.readouterr().out.endswith("\nUnits: energy in J; p, q in rad/s.\n")
+    assert main(["integrals", *state, *si]) == 0  # the CSV keeps its header alone
+    assert "Units" not in capsys.readouterr().out

@@ -11,7 +11,7 @@ import argparse
 from .. import __version__
 from ..core.numbers import check_dps
 from ..errors import ParameterError
-from ..output import json_cell, json_document, render
+from ..output import json_cell, json_document, render, units_line
 from .options import (
     add_disk_options,
     add_output_options,
@@ -101,5 +101,7 @@ def run(args: argparse.Namespace) -> int:
         text = json_document(meta, "integrals", {c: json_cell(doc[c]) for c in COLUMNS})
     else:
         text = render(list(COLUMNS), [[doc[c] for c in COLUMNS]], fmt)
+        if fmt == "markdown":  # as table, steady and motion: the units under the table
+            text += units_line({c: result.unit(c) for c in COLUMNS})
     write_output(args, text)
     return 0
