@@ -1,4 +1,4 @@
-"""Issue 19 review (branch review19): gaps a new user hits, each fixed and kept as a test.
+"""Results and figure arguments a new user hits (issue 19, found by an independent review).
 
 - every result follows the protocol: ``heundisk.integrals`` gives a one-row record (``len``,
   ``to_numpy``, ``to_pandas``), and its SI values are the dimensionless ones times their units,
