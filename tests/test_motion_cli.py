@@ -53,7 +53,9 @@ def test_time_series_csv_columns_and_rows(capsys):
     code, out, _ = run(capsys, "motion", *STATE, "--t", "0:2:5")
     assert code == 0
     rows = list(csv.reader(io.StringIO(out)))
-    assert rows[0] == ["t", "theta", "theta_dot", "phi", "psi", "x1", "x2", "normal_force"]
+    assert rows[0] == [
+        "t", "theta", "theta_dot", "phi", "psi", "x1", "x2", "normal_force", "phi_dot", "psi_dot",
+    ]  # fmt: skip
     assert len(rows) == 6 and rows[1][:2] == ["0.0", "1.0"] and rows[-1][0] == "2.0"
 
 

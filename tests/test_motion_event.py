@@ -165,7 +165,7 @@ def test_cli_prints_the_rows_before_the_event_and_a_note(capsys):
     assert main(args.split()) == 0
     out, err = capsys.readouterr()
     lines = out.strip().splitlines()
-    assert lines[0] == "t,theta,theta_dot,phi,psi,x1,x2,normal_force"
+    assert lines[0] == "t,theta,theta_dot,phi,psi,x1,x2,normal_force,phi_dot,psi_dot"
     assert [r.split(",")[0] for r in lines[1:]] == ["0.0", "0.5"]  # the event is at t = 0.77
     assert err.startswith("heundisk: note: the disk reaches theta = pi/2 at t = 0.7721215465")
     assert err.rstrip().endswith("; the series stops there")

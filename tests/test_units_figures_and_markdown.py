@@ -182,8 +182,8 @@ def test_motion_markdown_names_the_units(capsys):
     assert csv.splitlines()[0] == "quantity,value", csv
     series = _md(capsys, [*argv, "--t", "0,0.5", "--format", "markdown", "--radius", R])
     assert series.endswith(
-        "Units: t in s; theta, phi, psi in rad; theta_dot in rad/s; x1, x2 in m; "
-        "normal_force in M g.\n"
+        "Units: t in s; theta, phi, psi in rad; theta_dot, phi_dot, psi_dot in rad/s; x1, x2 "
+        "in m; normal_force in M g.\n"
     ), series
 
 

@@ -60,7 +60,8 @@ def add(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--t",
         default=None,
-        help="times: START:STOP:N or a comma-separated LIST (t >= 0); without it a summary",
+        help="times: START:STOP:N or a comma-separated LIST (t >= 0); without it a summary. "
+        "Columns t,theta,theta_dot,phi,psi,x1,x2,normal_force,phi_dot,psi_dot",
     )
     add_output_options(
         p,
@@ -303,7 +304,9 @@ def run(args: argparse.Namespace) -> int:
                     row.append("" if row[0] in _NOT_NUMBERS else mo.unit(row[0]))
             text = render(columns, rows, fmt, meta)
     else:
-        from ..motion import COLUMNS
+        import mpmath
+
+        from ..motion.trajectory import COLUMNS, RATES
 
         series = mo.at(times)
         if series.event_time is not None:
@@ -314,9 +317,13 @@ def run(args: argparse.Namespace) -> int:
                 "event": mo.summary().kind,
                 "event_time": json_cell(_fmt(series.event_time, mo.dps)),
             }
-        text = render(list(COLUMNS), [list(r) for r in series.rows()], fmt, meta)
+        # the rates dphi/dt = b(theta(t)) and dpsi/dt = v0(theta(t)) after the older columns
+        names = [*COLUMNS, *RATES]
+        cols = [series.columns[c] for c in names]
+        rows = [[mpmath.nstr(v, mo.dps) for v in row] for row in zip(*cols, strict=True)]
+        text = render(names, rows, fmt, meta)
         if fmt == "markdown":
-            text += units_line({k: mo.unit(k) for k in COLUMNS})
+            text += units_line({k: mo.unit(k) for k in names})
     warn(mo, units, series)
     write_output(args, text)
     return 0
