@@ -53,7 +53,7 @@ def test_derivative_column_and_json(capsys):
     (row,) = doc["rows"]
     assert list(row) == ["z", "value", "derivative"]
     assert {"version", "function", "parameters", "branch", "dps", "guarantee"} <= set(doc["meta"])
-    assert row["z"] == "1.5+1e-12j"  # not a real number: the point as typed
+    assert row["z"] == {"re": 1.5, "im": 1e-12}  # complex: parts, as meta.complex says
     assert row["value"]["im"] < 0  # the upper edge of the cut from 1 (checked in 2F1)
     assert set(row["derivative"]) == {"re", "im"}
 

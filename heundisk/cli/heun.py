@@ -172,9 +172,9 @@ def _heun(args: argparse.Namespace) -> int:
         meta["complex"] = 'a column with a complex value holds {"re": x, "im": y} in every row'
         series = {"value": values} | ({"derivative": derivs} if derivs is not None else {})
         cols = {name: _json_column(xs, dps) for name, xs in series.items()}
+        zcol = _json_points(zs)
         payload = [
-            {"z": json_cell(z), **{name: col[i] for name, col in cols.items()}}
-            for i, z in enumerate(zs)
+            {"z": zcol[i], **{name: col[i] for name, col in cols.items()}} for i in range(len(zs))
         ]
         write_output(args, json_document(meta, "rows", payload))
         return 0
@@ -245,6 +245,45 @@ def _connection(
     rows = [[names[i], format_number(C[i][0], dps), format_number(C[i][1], dps)] for i in range(2)]
     write_output(args, render(["row", "y1", "y2"], rows, fmt, meta))
     return 0
+
+
+def _json_points(zs: list[str]) -> list[object]:
+    """The z column for JSON, as the value columns: {"re", "im"} in every row if one z is complex.
+
+    The parts are the exact inputs: a JSON number when its decimal expansion ends (0.2,
+    0.0009765625), else the exact fraction as a string ("1/3").
+
+    Examples
+    --------
+    >>> import json
+    >>> from heundisk.output import json_dumps
+    >>> json.loads(json_dumps(_json_points(["0.5", "0.2+1/3j"])))
+    [{'re': 0.5, 'im': 0}, {'re': 0.2, 'im': '1/3'}]
+    >>> json.loads(json_dumps(_json_points(["0.5", "1/4"])))
+    [0.5, '1/4']
+    """
+    from ..heun.equation import exact_complex
+
+    exact = [exact_complex(z, "z") for z in zs]
+    if not any(x.im != 0 for x in exact):
+        return [json_cell(z) for z in zs]  # as typed: real inputs stay as they were given
+    return [{"re": _exact_part(x.re), "im": _exact_part(x.im)} for x in exact]
+
+
+def _exact_part(q) -> object:
+    """A Fraction as a JSON number if its decimal expansion terminates, else "p/q" (exactly)."""
+    d, twos, fives = q.denominator, 0, 0
+    while d % 2 == 0:
+        d, twos = d // 2, twos + 1
+    while d % 5 == 0:
+        d, fives = d // 5, fives + 1
+    if d != 1:
+        return str(q)
+    k = max(twos, fives)  # q = n / 10^k exactly
+    n = abs(q.numerator) * 10**k // q.denominator
+    body = str(n).rjust(k + 1, "0")
+    text = body if k == 0 else f"{body[:-k]}.{body[-k:]}"
+    return json_cell(("-" if q < 0 else "") + text)
 
 
 def _json_column(xs, dps: int) -> list[object]:
