@@ -17,8 +17,8 @@ Submodules (each imports sympy; this package itself does not, so that
 ``transforms``
     The changes of variable to (22), the Riemann form (23) and the Heun form (24).
 ``steady``
-    Steady motions θ̇ ≡ 0: the steady condition, the nutation ω², the critical spin of straight
-    rolling, the stability polynomial (generated into ``heundisk.steady._closed_forms``).
+    Steady motions θ̇ ≡ 0: the steady condition, the nutation ω², the critical rolling rate of
+    straight rolling, the stability polynomial (generated into ``heundisk.steady._closed_forms``).
 ``codegen``
     Writes ``_numeric.py``: numpy and mpmath right-hand sides, importable without sympy.
 ``paper``

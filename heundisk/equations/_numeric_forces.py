@@ -2,7 +2,7 @@
 
 Written by ``scripts/generate_numeric_forces.py`` from :mod:`heundisk.equations.forces`.
 Dimensionless: forces in units of M g, rates in sqrt(g/r). Arguments: tilt theta, tilt rate
-thetad, precession rate phid = b, spin psid = v0, and the disk's alpha, beta, e.
+thetad, precession rate phid = b, rolling rate psid = v0, and the disk's alpha, beta, e.
 """
 
 # ruff: noqa: E501
@@ -152,4 +152,4 @@ def friction_force_mp(theta, thetad, phid, psid, alpha, beta, e):
     return (-2*beta*thetad*(_c2*ct*phid + _c2*psid + _c3*alpha*phid)/(_c0*beta + _c0 + _c1*beta), -(mpmath.mpf(1)/2)*(-2*_c1*_c13*_c7 - _c10 - 2*_c11*_c15 - _c12*alpha - _c12 - _c13*_c14 - 6*_c13*_c15*_c9 - 8*_c13*e - _c14 - _c15*_c3 + _c16*_c17 - _c16*_c24 + _c17*_c22 + _c18*_c20 + _c18*_c21 + _c18*_c4 + _c19*beta + _c19 + _c20*_c24 + _c21*_c24 - _c22*_c24 + _c22*_c7*ct*st + _c23*beta + _c23 + _c4 + _c6*_c7*e + _c6 - _c8*alpha - _c8)/(_c0 + _c1 + 4))
 
 
-# derivation sources sha256: 5328651fe697c0804f51689aec6b10bd8afbddfc10c2eb54a60197dfe541f34b
+# derivation sources sha256: c11096a6691f34bd9e7500c648a0d6c9f15c17bdfc0c02d226093a4b67d66d72

@@ -33,4 +33,4 @@ EXPONENTS = {
 }
 
 
-# derivation sources sha256: 5328651fe697c0804f51689aec6b10bd8afbddfc10c2eb54a60197dfe541f34b
+# derivation sources sha256: c11096a6691f34bd9e7500c648a0d6c9f15c17bdfc0c02d226093a4b67d66d72

@@ -82,7 +82,7 @@ def tilt_inertia() -> sp.Expr:
 
 @cache
 def effective_potential() -> sp.Expr:
-    r"""U(θ, b, v0) = E at θ̇ = 0: gravity plus the kinetic energy of precession and spin.
+    r"""U(θ, b, v0) = E at θ̇ = 0: gravity plus the kinetic energy of precession and rolling.
 
     Examples
     --------

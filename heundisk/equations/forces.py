@@ -63,7 +63,7 @@ def normal_force() -> sp.Expr:
 
     Examples
     --------
-    A disk rocking about its rim with no precession or spin (θ̇ ≠ 0, e = 0) at θ = π/2:
+    A disk rocking about its rim with no precession or rolling (θ̇ ≠ 0, e = 0) at θ = π/2:
     the centripetal acceleration of the centre of mass unloads the table by θ̇²:
 
     >>> N = normal_force().subs({k.phid: 0, k.psid: 0, k.e: 0, k.theta: sp.pi / 2})
@@ -182,7 +182,7 @@ _HEADER = '''"""Contact forces of the rolling disk -- GENERATED, do not edit.
 
 Written by ``scripts/generate_numeric_forces.py`` from :mod:`heundisk.equations.forces`.
 Dimensionless: forces in units of M g, rates in sqrt(g/r). Arguments: tilt theta, tilt rate
-thetad, precession rate phid = b, spin psid = v0, and the disk's alpha, beta, e.
+thetad, precession rate phid = b, rolling rate psid = v0, and the disk's alpha, beta, e.
 """
 
 # ruff: noqa: E501

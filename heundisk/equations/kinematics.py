@@ -2,7 +2,8 @@ r"""Kinematics of the Euler's disk (paper, §2.2).
 
 The configuration is :math:`q = (\theta, \varphi, \psi, x)`: tilt θ of the axis
 :math:`z = A\mathbf e_3` from the vertical, azimuth φ of the horizontal tangent
-:math:`u = (-\cos\varphi, -\sin\varphi, 0)`, spin angle ψ, and the contact point
+:math:`u = (-\cos\varphi, -\sin\varphi, 0)`, rolling angle ψ (Euler's spin angle), and the
+contact point
 :math:`x = (x_1, x_2, 0)`. The attitude is the paper's rotation :math:`A(\theta, \varphi, \psi)`;
 the spatial and body angular velocities are *computed* here from
 :math:`\hat\omega = \dot A A^{-1}` and :math:`\hat\Omega = A^{-1}\dot A`, not copied.

@@ -147,7 +147,7 @@ def energy(constrained: bool = True) -> sp.Expr:
 
     Examples
     --------
-    The tilt rate does not couple to the precession and spin rates:
+    The tilt rate does not couple to the precession and rolling rates:
 
     >>> E = energy()
     >>> sp.expand(sp.diff(E, k.thetad, k.phid)), sp.expand(sp.diff(E, k.thetad, k.psid))

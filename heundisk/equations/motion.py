@@ -109,7 +109,7 @@ def _accelerations_dimensional() -> dict[sp.Symbol, sp.Expr]:
     rhs = sp.Matrix([-r_.subs(dict.fromkeys(unknowns, 0)) for r_ in rows])
     # the θ equation decouples (no φ̈, ψ̈); the (φ, ψ) block is 2x2
     if any(sp.expand(Mm[0, j]) != 0 or sp.expand(Mm[j, 0]) != 0 for j in (1, 2)):
-        raise DerivationError("unexpected coupling of the tilt to precession and spin")
+        raise DerivationError("unexpected coupling of the tilt to precession and rolling")
     sol = {k.thetadd: _n(rhs[0] / Mm[0, 0])}
     B = Mm[1:, 1:]
     det = _n(B.det())
@@ -154,7 +154,7 @@ def contact_accelerations(dimensionless: bool = False) -> dict[sp.Symbol, sp.Exp
 
     Examples
     --------
-    With no tilt rate the spin is steady, and the contact point turns with the precession:
+    With no tilt rate the rolling rate is steady, and the contact point turns with the precession:
 
     >>> acc = contact_accelerations(dimensionless=True)
     >>> sp.cancel(acc[k.x1dd].subs(k.thetad, 0))

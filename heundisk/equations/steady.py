@@ -1,4 +1,4 @@
-r"""Steady motions (θ̇ ≡ 0): the steady condition, the nutation ω² and the critical spin.
+r"""Steady motions (θ̇ ≡ 0): the steady condition, the nutation ω² and the critical rolling rate.
 
 Everything here is derived from the equations of motion of :mod:`.motion` (θ̈, φ̈, ψ̈ on the
 rolling constraint) and the (b, v0) system of :mod:`.reduction`, in units M = r = 1 with the
@@ -295,7 +295,7 @@ def centre_of_mass_speed_squared() -> sp.Expr:
 def straight_tilt_A() -> sp.Expr:
     r"""A of :func:`steady_coefficients` at the straight-rolling tilt tan θ = 2/e.
 
-    It decides how many circles a spin v0 has there (besides b = 0): one if A ≠ 0, none if
+    It decides how many circles a rolling rate v0 has there (besides b = 0): one if A ≠ 0, none if
     A = 0, which happens exactly for e = 0 or α = β.
 
     Examples
@@ -361,7 +361,9 @@ def critical_spin_squared_at_tilt() -> sp.Expr:
 
 @cache
 def critical_spin_squared() -> sp.Expr:
-    r"""The critical spin² of straight rolling, a closed form in α, β, e (and G = g/r).
+    r"""The critical rolling rate² ψ̇_c² of straight rolling, a closed form in α, β, e (and G = g/r).
+
+    (With b = 0 the spin about the axis Ω3 = ψ̇ + φ̇ cos θ is ψ̇: hence the historical name.)
 
     At the straight-rolling tilt (sin θ = 2/√(4+e²), cos θ = e/√(4+e²)):
 
