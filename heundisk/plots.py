@@ -803,7 +803,8 @@ def _steady_figure(
         f"straight rolling, tan θ = 2/e; stable for rolling rate {ABS_PSI_DOT} > "
         f"{v_crit:.4g} {unit}",
     ]
-    ax.legend(handles, labels, loc="lower left", frameon=True, framealpha=0.9)
+    # below the axes: the regions fill the whole plot, a legend inside would hide a curve
+    fig.legend(handles, labels, loc="outside lower center", ncol=2, frameon=False)
     return fig
 
 

@@ -155,8 +155,10 @@ def test_steady_figure_legend_has_the_dotted_psi_and_the_title_is_above():
 
     fig = steady_figure(Disk.thin(), points=20)
     ax = fig.axes[0]
-    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    (legend,) = fig.legends  # below the axes: the regions fill the plot
+    texts = [t.get_text() for t in legend.get_texts()]
     assert any(r"$|\dot\psi|$" in t for t in texts), texts
+    assert ax.get_legend() is None
     assert ax.get_title() == "" and "steady rolling of thin" in fig.get_suptitle()
 
 

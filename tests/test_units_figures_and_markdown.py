@@ -113,7 +113,7 @@ def test_the_steady_figure_in_si_is_the_dimensionless_one_times_the_rate():
         assert np.allclose(ya[ok], yb[ok] * k, rtol=RTOL, atol=1e-300), a.get_label()
     # the legend's critical rolling rate, in rad/s: the dimensionless one times sqrt(g/r)
     vc = float(critical_spin(Disk.euler_toy(), dps=16)) * k
-    texts = [t.get_text() for t in si.axes[0].get_legend().get_texts()]
+    texts = [t.get_text() for t in si.legends[0].get_texts()]
     assert any(f"{vc:.4g} rad/s" in t for t in texts), texts
 
 
