@@ -14,6 +14,7 @@ from fractions import Fraction
 
 import mpmath
 import pytest
+from _cli import in_a_process, run_cli
 
 from heundisk import Disk
 from heundisk.cli import main
@@ -97,28 +98,42 @@ def run(*args, cwd=None):
     )
 
 
-@pytest.mark.parametrize(
-    ("args", "fragment"),
-    [
-        (["steady", "--bifurcation", "--points", "1"], "--points must satisfy an integer in [2,"),
-        (
-            ["steady", "--theta", "1", "--b", "1", "--points", "3"],
-            "--points must satisfy given only",
-        ),
-        (["steady", "--bifurcation", "--theta", "1"], "--theta must satisfy not given with --bif"),
-        (["steady", "--bifurcation", "--critical"], "not allowed with argument"),
-        (["steady", "--bifurcation", "--g-over-r", "2"], "--g-over-r must satisfy not given"),
-        (["steady", "--bifurcation", "--radius", "-0.04"], "--radius must satisfy"),
-        (["plot", "bifurcation", "--mass", "1"], "--radius must satisfy given with --mass"),
-        (["plot", "bifurcation", "--points", "1"], "--points must satisfy an integer in [2,"),
-        (["plot", "bifurcation", "--out", "b.gif"], "--out must satisfy a file name ending in"),
-        (["plot", "bifurcation", "--disk", "penny"], "disk must satisfy one of"),
-    ],
-    ids=lambda a: " ".join(a) if isinstance(a, list) else "",
-)
-def test_bad_input_one_line_exit_2(args, fragment, tmp_path):
-    proc = run(*args, cwd=tmp_path)
+BAD_INPUT = [
+    (["steady", "--bifurcation", "--points", "1"], "--points must satisfy an integer in [2,"),
+    (
+        ["steady", "--theta", "1", "--b", "1", "--points", "3"],
+        "--points must satisfy given only",
+    ),
+    (["steady", "--bifurcation", "--theta", "1"], "--theta must satisfy not given with --bif"),
+    (["steady", "--bifurcation", "--critical"], "not allowed with argument"),
+    (["steady", "--bifurcation", "--g-over-r", "2"], "--g-over-r must satisfy not given"),
+    (["steady", "--bifurcation", "--radius", "-0.04"], "--radius must satisfy"),
+    (["plot", "bifurcation", "--mass", "1"], "--radius must satisfy given with --mass"),
+    (["plot", "bifurcation", "--points", "1"], "--points must satisfy an integer in [2,"),
+    (["plot", "bifurcation", "--out", "b.gif"], "--out must satisfy a file name ending in"),
+    (["plot", "bifurcation", "--disk", "penny"], "disk must satisfy one of"),
+]
+
+
+def _refused(proc, fragment, tmp_path):
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and fragment in lines[0], proc.stderr
     assert proc.stdout == "" and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("args", "fragment"), BAD_INPUT, ids=lambda a: " ".join(a) if isinstance(a, list) else ""
+)
+def test_bad_input_one_line_exit_2(args, fragment, tmp_path):
+    _refused(run_cli(*args, cwd=tmp_path), fragment, tmp_path)
+
+
+# the same through `python -m heundisk`: the first case by default, every case in the slow suite
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    in_a_process(BAD_INPUT),
+    ids=lambda a: " ".join(a) if isinstance(a, list) else "",
+)
+def test_bad_input_one_line_exit_2_in_a_process(args, fragment, tmp_path):
+    _refused(run(*args, cwd=tmp_path), fragment, tmp_path)

@@ -4,6 +4,7 @@ import subprocess
 import sys
 
 import pytest
+from _cli import run_cli
 
 GOOD = ["table", "--theta", "0.5"]
 
@@ -72,9 +73,7 @@ CASES = [
 ]
 
 
-@pytest.mark.parametrize(("args", "fragment"), CASES, ids=[" ".join(c[0][1:]) for c in CASES])
-def test_bad_input_one_line_exit_2(args, fragment, tmp_path):
-    proc = run(*args, cwd=tmp_path)
+def _refused(proc, fragment, folder):
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1, proc.stderr
@@ -82,10 +81,49 @@ def test_bad_input_one_line_exit_2(args, fragment, tmp_path):
     assert fragment in lines[0]
     assert "Traceback" not in proc.stderr
     assert proc.stdout == ""
-    assert list(tmp_path.iterdir()) == []  # no partial file, no temporary left behind
+    assert list(folder.iterdir()) == []  # no partial file, no temporary left behind
+
+
+IDS = [" ".join(c[0][1:]) for c in CASES]
+
+
+@pytest.mark.parametrize(("args", "fragment"), CASES, ids=IDS)
+def test_bad_input_one_line_exit_2(args, fragment, tmp_path):
+    _refused(run_cli(*args, cwd=tmp_path), fragment, tmp_path)
+
+
+# the same through `python -m heundisk`: the first case by default, every case in the slow suite
+@pytest.mark.parametrize(
+    ("args", "fragment"),
+    [pytest.param(*c, marks=[pytest.mark.slow] if i else []) for i, c in enumerate(CASES)],
+    ids=IDS,
+)
+def test_bad_input_one_line_exit_2_in_a_process(args, fragment, tmp_path):
+    _refused(run(*args, cwd=tmp_path), fragment, tmp_path)
 
 
 def test_output_into_a_directory_is_refused(tmp_path):
     proc = run(*GOOD, "--output", str(tmp_path))
     assert proc.returncode == 2
     assert "--output must satisfy a file in an existing, writable folder" in proc.stderr
+
+
+def test_the_run_in_this_process_shows_a_leaked_warning_as_a_process_would(monkeypatch, tmp_path):
+    # the check above must be able to fail: a warning leaking out of a command is a second
+    # stderr line for `python -m heundisk`, so the in-process run shows it too
+    import warnings
+
+    import heundisk.cli
+
+    def leaky(*args):
+        warnings.warn("a leaked warning", UserWarning, stacklevel=1)
+        warnings.warn(
+            "hidden, as Python's default filters hide it", DeprecationWarning, stacklevel=1
+        )
+
+    monkeypatch.setattr(heundisk.cli, "check_dps", leaky)
+    args, fragment = CASES[0]
+    proc = run_cli(*args, cwd=tmp_path)
+    assert "UserWarning: a leaked warning" in proc.stderr and "hidden" not in proc.stderr
+    with pytest.raises(AssertionError):
+        _refused(proc, fragment, tmp_path)

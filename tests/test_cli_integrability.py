@@ -17,6 +17,7 @@ import sys
 import mpmath
 import pytest
 import sympy as sp
+from _cli import in_a_process, run_cli
 
 from heundisk.cli import main
 
@@ -150,27 +151,41 @@ def test_markdown_is_the_default(capsys):
     assert "| closed_form | exp(-2*theta)/sin(theta)**2 |" in lines
 
 
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (["--gamma", "abc", "--delta", "1"], "--gamma must satisfy an exact real algebraic"),
-        (["--gamma", "1", "--delta", "pi"], "--delta must satisfy an exact real algebraic number"),
-        (["--gamma", "nan", "--delta", "1"], "--gamma must satisfy an exact real algebraic"),
-        (["--gamma", "1"], "--delta must satisfy given with --gamma"),
-        (["--delta", "1"], "--gamma must satisfy given with --delta"),
-        (["--gamma", "1", "--delta", "1", "--disk", "thin"], "--disk must satisfy not given with"),
-        (["--gamma", "1", "--delta", "1", "--alpha", "1/4"], "--alpha must satisfy not given"),
-        (["--disk", "penny"], "disk must satisfy one of"),
-        (["--alpha", "1/4", "--beta", "0.6"], "beta must satisfy 0 < beta <= 2*alpha = 1/2"),
-        (["--format", "xml"], "argument --format: invalid choice: 'xml'"),
-        (["--format", "csv", "--output", "v.json"], "--format must satisfy the format"),
-    ],
-    ids=lambda a: " ".join(a) if isinstance(a, list) else "",
-)
-def test_bad_input_one_line_exit_2(args, message):
-    proc = run("integrability", *args)
+BAD_INPUT = [
+    (["--gamma", "abc", "--delta", "1"], "--gamma must satisfy an exact real algebraic"),
+    (["--gamma", "1", "--delta", "pi"], "--delta must satisfy an exact real algebraic number"),
+    (["--gamma", "nan", "--delta", "1"], "--gamma must satisfy an exact real algebraic"),
+    (["--gamma", "1"], "--delta must satisfy given with --gamma"),
+    (["--delta", "1"], "--gamma must satisfy given with --delta"),
+    (["--gamma", "1", "--delta", "1", "--disk", "thin"], "--disk must satisfy not given with"),
+    (["--gamma", "1", "--delta", "1", "--alpha", "1/4"], "--alpha must satisfy not given"),
+    (["--disk", "penny"], "disk must satisfy one of"),
+    (["--alpha", "1/4", "--beta", "0.6"], "beta must satisfy 0 < beta <= 2*alpha = 1/2"),
+    (["--format", "xml"], "argument --format: invalid choice: 'xml'"),
+    (["--format", "csv", "--output", "v.json"], "--format must satisfy the format"),
+]
+
+
+def _refused(proc, message):
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1, proc.stderr
     assert lines[0].startswith("heundisk: error: ") and message in lines[0], lines[0]
     assert proc.stdout == ""
+
+
+@pytest.mark.parametrize(
+    ("args", "message"), BAD_INPUT, ids=lambda a: " ".join(a) if isinstance(a, list) else ""
+)
+def test_bad_input_one_line_exit_2(args, message):
+    _refused(run_cli("integrability", *args), message)
+
+
+# the same through `python -m heundisk`: the first case by default, every case in the slow suite
+@pytest.mark.parametrize(
+    ("args", "message"),
+    in_a_process(BAD_INPUT),
+    ids=lambda a: " ".join(a) if isinstance(a, list) else "",
+)
+def test_bad_input_one_line_exit_2_in_a_process(args, message):
+    _refused(run("integrability", *args), message)

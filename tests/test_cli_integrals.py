@@ -27,6 +27,7 @@ from fractions import Fraction
 
 import mpmath
 import pytest
+from _cli import in_a_process, run_cli
 
 from heundisk import Disk, InitialState, integrals, solve
 from heundisk.cli import main
@@ -160,25 +161,39 @@ def run(*args):
 GOOD = ["--theta0", "1", "--theta-dot0", "0", "--b0", "1", "--v0", "-2"]
 
 
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (["--theta0", "2", *GOOD[2:]], "--theta0 must satisfy 0 < theta <= pi/2"),
-        ([*GOOD[:2], "--theta-dot0", "x", *GOOD[4:]], "--theta-dot0 must satisfy a finite real"),
-        ([*GOOD[:4], "--b0", "nan", *GOOD[6:]], "--b0 must satisfy a finite real"),
-        (GOOD[:6], "the following arguments are required: --v0"),
-        ([*GOOD, "--g-over-r", "2"], "--g-over-r must satisfy 1"),
-        ([*GOOD, "--dps", "0"], "--dps must satisfy an integer in [1, 10000], got 0"),
-        ([*GOOD, "--disk", "penny"], "disk must satisfy one of"),
-        ([*GOOD, "--format", "xml"], "argument --format: invalid choice: 'xml'"),
-        ([*GOOD, "--format", "csv", "--output", "i.json"], "--format must satisfy the format"),
-    ],
-    ids=lambda a: " ".join(a) if isinstance(a, list) else "",
-)
-def test_bad_input_one_line_exit_2(args, message):
-    proc = run("integrals", *args)
+BAD_INPUT = [
+    (["--theta0", "2", *GOOD[2:]], "--theta0 must satisfy 0 < theta <= pi/2"),
+    ([*GOOD[:2], "--theta-dot0", "x", *GOOD[4:]], "--theta-dot0 must satisfy a finite real"),
+    ([*GOOD[:4], "--b0", "nan", *GOOD[6:]], "--b0 must satisfy a finite real"),
+    (GOOD[:6], "the following arguments are required: --v0"),
+    ([*GOOD, "--g-over-r", "2"], "--g-over-r must satisfy 1"),
+    ([*GOOD, "--dps", "0"], "--dps must satisfy an integer in [1, 10000], got 0"),
+    ([*GOOD, "--disk", "penny"], "disk must satisfy one of"),
+    ([*GOOD, "--format", "xml"], "argument --format: invalid choice: 'xml'"),
+    ([*GOOD, "--format", "csv", "--output", "i.json"], "--format must satisfy the format"),
+]
+
+
+def _refused(proc, message):
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1, proc.stderr
     assert lines[0].startswith("heundisk: error: ") and message in lines[0], lines[0]
     assert proc.stdout == ""
+
+
+@pytest.mark.parametrize(
+    ("args", "message"), BAD_INPUT, ids=lambda a: " ".join(a) if isinstance(a, list) else ""
+)
+def test_bad_input_one_line_exit_2(args, message):
+    _refused(run_cli("integrals", *args), message)
+
+
+# the same through `python -m heundisk`: the first case by default, every case in the slow suite
+@pytest.mark.parametrize(
+    ("args", "message"),
+    in_a_process(BAD_INPUT),
+    ids=lambda a: " ".join(a) if isinstance(a, list) else "",
+)
+def test_bad_input_one_line_exit_2_in_a_process(args, message):
+    _refused(run("integrals", *args), message)
