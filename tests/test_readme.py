@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from _cli import in_a_process, run_cli
 
 ROOT = Path(__file__).resolve().parent.parent
 README = (ROOT / "README.md").read_text()
@@ -52,15 +53,31 @@ def test_every_page_with_console_examples_is_checked():
     assert shown == set(PAGES)
 
 
-@pytest.mark.parametrize(("command", "expected"), EXAMPLES, ids=[c for c, _ in EXAMPLES])
-def test_readme_command_prints_what_the_readme_says(command, expected):
+def _shows_what_the_page_says(run, command, expected):
     argv = shlex.split(command)
     assert argv[0] == "heundisk"
-    proc = subprocess.run(
-        [sys.executable, "-m", "heundisk", *argv[1:]], capture_output=True, text=True, cwd=ROOT
-    )
+    proc = run(argv[1:])
     shown = proc.stdout + proc.stderr
     assert shown.rstrip("\n") == expected.rstrip("\n")
+
+
+def _in_a_process(args):
+    return subprocess.run(
+        [sys.executable, "-m", "heundisk", *args], capture_output=True, text=True, cwd=ROOT
+    )
+
+
+@pytest.mark.parametrize(("command", "expected"), EXAMPLES, ids=[c for c, _ in EXAMPLES])
+def test_readme_command_prints_what_the_readme_says(command, expected):
+    _shows_what_the_page_says(lambda args: run_cli(*args, cwd=ROOT), command, expected)
+
+
+# the same through `python -m heundisk`: the first example by default, all in the slow suite
+@pytest.mark.parametrize(
+    ("command", "expected"), in_a_process(EXAMPLES), ids=[c for c, _ in EXAMPLES]
+)
+def test_readme_command_in_a_process_prints_what_the_readme_says(command, expected):
+    _shows_what_the_page_says(_in_a_process, command, expected)
 
 
 def test_make_demo_runs_the_table_the_readme_shows():
