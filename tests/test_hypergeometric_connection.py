@@ -40,21 +40,30 @@ def _rel(a, b):
         return abs(a - b) / abs(b)
 
 
-def _worst(disk, thetas):
-    """Largest relative difference of b1, b1', b2, b2' from the independent reference."""
-    ref = _reference(disk, thetas)
+def _worst(disk, thetas, dps=50, ref_dps=75):
+    """Largest relative difference of b1, b1', b2, b2' at `dps` digits from the independent
+    reference (at `ref_dps` digits)."""
+    ref = _reference(disk, thetas, ref_dps)
     worst = mpmath.mpf(0)
     for theta, ((r1, dr1), (r2, dr2)) in zip(thetas, ref, strict=True):
-        b1, db1 = regular_solution(disk, theta, dps=50)
-        b2, db2 = log_solution(disk, theta, dps=50)
+        b1, db1 = regular_solution(disk, theta, dps=dps)
+        b2, db2 = log_solution(disk, theta, dps=dps)
         for got, want in ((b1, r1), (db1, dr1), (b2, r2), (db2, dr2)):
             worst = max(worst, _rel(got, want))
     return worst
 
 
+# Up to θ = 1 the reference is the t-series alone (cheap at any precision): 1e-6 and 0.3 are
+# checked at all 50 digits. Beyond, it continues the series with mpmath.odefun, whose cost grows
+# steeply with the digits (75 digits: ~6 s per disk, 40: ~0.5 s): 1.3 and π/2 are checked at 30
+# digits by default (the same closed forms and connection; 10^-25 is 10^-(dps-5) as at 50 digits),
+# and the slow test below takes 50 tilts up to π/2 at 50 digits.
 @pytest.mark.parametrize("name", ["euler-toy", "thin"])
 def test_closed_forms_match_frobenius_fast(name):
-    assert _worst(DISKS[name], FAST_THETAS) < mpmath.mpf(10) ** -45
+    worst = _worst(DISKS[name], FAST_THETAS[:2])
+    assert worst < mpmath.mpf(10) ** -45, mpmath.nstr(worst, 3)
+    worst = _worst(DISKS[name], FAST_THETAS[2:], dps=30, ref_dps=40)
+    assert worst < mpmath.mpf(10) ** -25, mpmath.nstr(worst, 3)
 
 
 @pytest.mark.slow
