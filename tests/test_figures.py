@@ -4,6 +4,7 @@ import subprocess
 import sys
 
 import pytest
+from _cli import in_a_process, run_cli
 
 from heundisk.cli import main
 
@@ -18,7 +19,8 @@ def two_builds():
     return [planar_figure(points=40, digits_dps=10, digits_points=4) for _ in range(2)]
 
 
-@pytest.mark.parametrize("ext", ["png", "pdf", "svg"])
+# png: slow; by default test_plot_planar compares a fresh build with the committed docs/planar.png
+@pytest.mark.parametrize("ext", [pytest.param("png", marks=pytest.mark.slow), "pdf", "svg"])
 def test_planar_figure_is_byte_identical_between_builds(tmp_path, two_builds, ext):
     from heundisk.plots import save_figure
 
@@ -39,6 +41,7 @@ def test_pdf_fonts_are_truetype_not_type3(tmp_path, two_builds):
     assert b"/TrueType" in pdf or b"/CIDFontType2" in pdf
 
 
+@pytest.mark.slow
 def test_a_plot_imports_no_pyplot_and_leaves_the_backend_alone(tmp_path):
     # one fresh process (each costs an import of everything and a planar figure): the library
     # figures do not import pyplot, and the backend the user chose (here "pdf") survives them
@@ -57,6 +60,63 @@ print(matplotlib.get_backend(), plt.get_backend())
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.split() == ["False", "pdf", "pdf"], proc.stdout + proc.stderr
+
+
+# What a library figure must not do, and what the process above would show: import pyplot (or
+# call what imports it: matplotlib.get_backend), or choose a backend.
+_PYPLOT = ("matplotlib.pyplot", "pylab", "matplotlib.pylab")
+_BACKEND_CALLS = {"use", "switch_backend", "get_backend"}
+
+
+def _pyplot_uses(path):
+    import ast
+
+    tree = ast.parse(path.read_text(), str(path))
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found += [a.name for a in node.names if a.name in _PYPLOT]
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            names = {f"{node.module}.{a.name}" for a in node.names} | {node.module}
+            found += sorted(names & set(_PYPLOT))
+        elif isinstance(node, ast.Attribute) and node.attr in _BACKEND_CALLS:
+            if isinstance(node.value, ast.Name) and node.value.id in ("matplotlib", "mpl", "plt"):
+                found.append(f"{node.value.id}.{node.attr}")
+        elif isinstance(node, ast.Constant) and node.value in _PYPLOT:
+            found.append(node.value)  # importlib.import_module("matplotlib.pyplot")
+    return found
+
+
+def test_no_module_of_the_library_imports_pyplot_or_sets_the_backend(tmp_path):
+    # the fast sibling of the subprocess test above (slow: a fresh interpreter and a planar figure)
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent / "heundisk"
+    found = {str(p.relative_to(root)): _pyplot_uses(p) for p in sorted(root.rglob("*.py"))}
+    assert {k: v for k, v in found.items() if v} == {}
+    # the scan can fail: each way of reaching pyplot or the backend, written once
+    bad = tmp_path / "bad.py"
+    bad.write_text(
+        "import matplotlib.pyplot as plt\nfrom matplotlib import pyplot\nimport matplotlib\n"
+        "matplotlib.use('agg')\nmatplotlib.get_backend()\nplt.switch_backend('agg')\n"
+        "importlib.import_module('matplotlib.pyplot')\n"
+    )
+    assert len(_pyplot_uses(bad)) == 6, _pyplot_uses(bad)
+
+
+def test_a_figure_is_not_attached_to_pyplot_and_saving_keeps_the_backend(tmp_path, two_builds):
+    import matplotlib
+
+    from heundisk import Disk, solve
+    from heundisk.plots import save_figure, table_figure
+
+    # the backend as set, unresolved (reading rcParams["backend"] would resolve it via pyplot)
+    before = dict.__getitem__(matplotlib.rcParams, "backend")
+    table = table_figure([("thin", solve(Disk.thin(), ["0.5", "1"]))])
+    save_figure(table, tmp_path / "t.svg")  # one save_figure for all; the planar one is saved above
+    for fig in (two_builds[0], table):
+        assert fig.canvas.manager is None  # a pyplot figure has a manager (and a number)
+    assert dict.__getitem__(matplotlib.rcParams, "backend") == before
 
 
 def test_planar_panels_have_letters_units_and_the_tolerance_line(two_builds):
@@ -113,23 +173,32 @@ def test_plot_table_labels_rates_in_si(tmp_path):
     )
 
 
-@pytest.mark.parametrize(
-    ("args", "fragment"),
-    [
-        (["--solution", "both"], "--solution must satisfy regular, log or regular,log"),
-        (["--out", "t.gif"], "--out must satisfy a file name ending in .png, .pdf or .svg"),
-        (["--g", "9.8"], "--radius must satisfy given with --g"),
-        (["--disk", "penny"], "disk must satisfy one of"),
-    ],
-)
+PLOT_TABLE_BAD = [
+    (["--solution", "both"], "--solution must satisfy regular, log or regular,log"),
+    (["--out", "t.gif"], "--out must satisfy a file name ending in .png, .pdf or .svg"),
+    (["--g", "9.8"], "--radius must satisfy given with --g"),
+    (["--disk", "penny"], "disk must satisfy one of"),
+]
+
+
+def _plot_table_refused(proc, fragment, folder):
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and fragment in lines[0], proc.stderr
+    assert list(folder.iterdir()) == []
+
+
+@pytest.mark.parametrize(("args", "fragment"), PLOT_TABLE_BAD)
 def test_plot_table_bad_options(tmp_path, args, fragment):
+    _plot_table_refused(run_cli("plot", "table", *args, cwd=tmp_path), fragment, tmp_path)
+
+
+@pytest.mark.parametrize(("args", "fragment"), in_a_process(PLOT_TABLE_BAD))
+def test_plot_table_bad_options_in_a_process(tmp_path, args, fragment):
     proc = subprocess.run(
         [sys.executable, "-m", "heundisk", "plot", "table", *args],
         capture_output=True,
         text=True,
         cwd=tmp_path,
     )
-    assert proc.returncode == 2
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and fragment in lines[0], proc.stderr
-    assert list(tmp_path.iterdir()) == []
+    _plot_table_refused(proc, fragment, tmp_path)
