@@ -21,10 +21,16 @@ def _rel(a, b):
     return abs(mpmath.mpf(a) - mpmath.mpf(b)) / abs(mpmath.mpf(b))
 
 
+@functools.cache
+def _upright_moving_down():
+    """euler-toy from pi/2 moving down (theta_dot0 = -0.1, b0 = 0.3, v0 = 1) at 16 digits: one
+    Motion for the three tests of this state (its summary costs seconds; at() builds on it)."""
+    return Motion(Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16)
+
+
 def test_from_the_upright_moving_down_the_way_goes_to_theta_min_and_back():
     # regression: theta_dot0 < 0 at theta0 = pi/2 gave reaches_upright with time_to_end 0.0
-    mo = Motion(Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16)
-    s = mo.summary()
+    s = _upright_moving_down().summary()
     assert s.kind == "reaches_upright"
     # issue 20: an independent 30-42-digit Newton-Euler integration (15 digits given)
     ref = {
@@ -44,9 +50,9 @@ def test_from_the_upright_moving_down_the_way_goes_to_theta_min_and_back():
 
 def test_from_the_upright_moving_down_the_time_series_follows_the_integration():
     # regression: --t failed ("the inversion of t(sigma) did not converge")
-    mo = Motion(Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16)
-    ser = mo.at(["0", "1", "2.3", "4"])
-    with mpmath.workdps(25):
+    ser = _upright_moving_down().at(["0", "1", "2.3", "4"])
+    # the reference at 20 digits: its error (~1e-19) is far below the tolerance 1e-14
+    with mpmath.workdps(20):
         f = trajectory(Disk.euler_toy(), mpmath.pi / 2, "-0.1", "0.3", "1")
         for i, t in enumerate((0, 1, "2.3", 4)):
             y = f(mpmath.mpf(t))
@@ -110,7 +116,8 @@ def test_from_the_upright_with_no_precession_is_legal(rate):
         # at rest upright with spin 1 and no precession, the tilt's acceleration is positive
         assert s.time_to_end == 0
         return
-    with mpmath.workdps(30):
+    # the reference at 24 digits: its error (~1e-22) is far below the tolerance 1e-15
+    with mpmath.workdps(24):
         f = trajectory(Disk.euler_toy(), mpmath.pi / 2, rate, 0, 1)
         t_min = crossing(f, 3, 0, s.time_to_end / 2)
         theta_min = f(t_min)[0]
@@ -131,11 +138,26 @@ def test_a_part_in_b2_is_a_barrier_the_motion_is_a_nutation():
     assert _rel(s.theta_max, "1e-6") <= 1e-20, s.theta_max
 
 
+def _tiny_part_in_b2():
+    # b0 = 1e-12 puts a part q ~ 8.4e-16 of b2 in b
+    return Motion(Disk.thin(), InitialState("0.3", "1e-12", 0, theta_dot0="-0.1"), dps=16)
+
+
 def test_a_tiny_part_in_b2_is_a_barrier_too():
-    # regression: printed falls_flat; b0 = 1e-12 puts a part q ~ 8.4e-16 of b2 in b
-    mo = Motion(Disk.thin(), InitialState("0.3", "1e-12", 0, theta_dot0="-0.1"), dps=16)
+    # regression: printed falls_flat. What decides the kind: the barrier and the turning points
+    # (the summary's quadratures down to theta ~ 2e-15 take seconds: the slow test below)
+    from heundisk.motion.turning_points import turning_points
+
+    mo = _tiny_part_in_b2()
     assert mo.pot.barrier(20) != 0
-    s = mo.summary()
+    tp = turning_points(mo.pot, digits=2 * mo.dps + 20)
+    assert tp.kind == "nutation"
+    assert 0 < tp.theta_min < mpmath.mpf("1e-12"), tp.theta_min
+
+
+@pytest.mark.slow
+def test_a_tiny_part_in_b2_is_a_barrier_in_the_summary():
+    s = _tiny_part_in_b2().summary()
     assert s.kind == "nutation"
     assert 0 < s.theta_min < mpmath.mpf("1e-12"), s.theta_min
 
@@ -613,9 +635,7 @@ def test_the_time_to_the_turning_point_visited_on_the_way_to_the_upright():
     # regression: theta_min was printed, time_to_theta_min empty. From pi/2 back to pi/2 the way
     # down and the way up take the same time (time reversal): half of issue 20's independent
     # return time 4.64938297915048 (15 digits given: half a unit of the last, 4x margin)
-    s = Motion(
-        Disk.euler_toy(), InitialState("pi/2", "0.3", "1", theta_dot0="-0.1"), dps=16
-    ).summary()
+    s = _upright_moving_down().summary()
     assert s.theta_min is not None and s.time_to_theta_max is None
     half = mpmath.mpf("4.64938297915048") / 2
     assert _rel(s.time_to_theta_min, half) <= 4 * 5e-15, (s.time_to_theta_min, half)
