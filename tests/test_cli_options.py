@@ -203,12 +203,13 @@ def _string_options():
 def test_a_negative_number_is_a_value_on_every_option_of_every_command(value):
     # the `--opt=value` form always read a value: the spaced form must read the same
     tested = set()
+    # one parser for each form, built once (parse_args leaves a parser as it was)
+    spaced_parser, glued_parser = cli.build_parser(), cli.build_parser()
     for path, parser, action in _string_options():
         opt = action.option_strings[0]
         rest = _required_rest(parser, action)
-        top = cli.build_parser()
-        spaced = vars(top.parse_args([*path, opt, value, *rest]))
-        glued = vars(top.parse_args([*path, f"{opt}={value}", *rest]))
+        spaced = vars(spaced_parser.parse_args([*path, opt, value, *rest]))
+        glued = vars(glued_parser.parse_args([*path, f"{opt}={value}", *rest]))
         assert spaced == glued, (path, opt, value)
         # a repeatable option (--ylim) keeps its values in a list
         want = [value] if isinstance(action, argparse._AppendAction) else value
@@ -247,7 +248,8 @@ def test_minus_pi_as_a_rate_is_refused_as_a_value_not_taken_for_an_option(capsys
     assert "must satisfy a finite real number, got '-" in one_error_line(err)
 
 
-MOTION = ["motion", "--theta0", "1", "--theta-dot0", "0", "--b0", "1", "--v0", "-2"]
+# at 8 digits: the format of the output is what is tested, and a motion at 8 digits costs half
+MOTION = ["motion", "--theta0", "1", "--theta-dot0", "0", "--b0", "1", "--v0", "-2", "--dps", "8"]
 HEUN = ["heun", "--a", "2", "--q", "1", "--alpha", "1", "--beta", "1", "--gamma", "1"]
 HEUN += ["--delta", "1", "--z", "0.5,2+1j"]
 WITH_OUTPUT = [
