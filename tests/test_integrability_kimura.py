@@ -235,9 +235,24 @@ def solve(*args, **kwargs):
     return _solve(*args, **kwargs)
 
 
-@pytest.mark.parametrize("n,abe", MEMBERS, ids=["n1-thick", "n3-thick", "n5-thick", "n5-planar"])
-@pytest.mark.parametrize("method", ["heun", "hypergeometric"])
-def test_closed_forms_against_two_solvers(n, abe, method):
+_MEMBER_IDS = ["n1-thick", "n3-thick", "n5-thick", "n5-planar"]
+# heun on n5-thick: ~6 s of setup for that disk (gamma = -3, delta = -5), slow; by default the
+# family n = 5 is checked with heun on n5-planar and with hypergeometric on n5-thick
+_SOLVER_CASES = [
+    pytest.param(
+        method,
+        n,
+        abe,
+        id=f"{method}-{name}",
+        marks=[pytest.mark.slow] if (method, name) == ("heun", "n5-thick") else [],
+    )
+    for method in ("heun", "hypergeometric")
+    for (n, abe), name in zip(MEMBERS, _MEMBER_IDS, strict=True)
+]
+
+
+@pytest.mark.parametrize(("method", "n", "abe"), _SOLVER_CASES)
+def test_closed_forms_against_two_solvers(method, n, abe):
     _compare_with_solver(n, abe, method)
 
 
