@@ -68,10 +68,25 @@ _PYPLOT = ("matplotlib.pyplot", "pylab", "matplotlib.pylab")
 _BACKEND_CALLS = {"use", "switch_backend", "get_backend"}
 
 
+# every construct looked for below spells one of these (a file without them has none)
+_WORDS = (
+    "pyplot",
+    "pylab",
+    "get_backend",
+    "switch_backend",
+    "matplotlib.use",
+    "mpl.use",
+    "plt.use",
+)
+
+
 def _pyplot_uses(path):
     import ast
 
-    tree = ast.parse(path.read_text(), str(path))
+    text = path.read_text()
+    if not any(w in text for w in _WORDS):
+        return []
+    tree = ast.parse(text, str(path))
     found = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
