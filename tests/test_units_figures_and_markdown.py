@@ -174,12 +174,11 @@ def test_motion_markdown_names_the_units(capsys):
     }  # fmt: skip
     assert {k: unit[k] for k in want} == want, unit
     assert lines[2 + list(unit).index("kind")].endswith("|  |"), lines  # a word: no unit
-    plain = [ln.split(" | ") for ln in _md(capsys, argv).splitlines()[2:]]
-    by_name = {row[0].lstrip("| "): row[-1].rstrip(" |") for row in plain}
-    assert by_name["energy"] == "M g r" and by_name["period"] == "sqrt(r/g)", by_name
-    assert by_name["contact_displacement_x2"] == "r", by_name
-    csv = _md(capsys, [*argv, "--format", "csv", "--radius", R])
-    assert csv.splitlines()[0] == "quantity,value", csv
+    # dimensionless, the column reads Motion.unit (no summary needed to ask it); the CSV keeps
+    # its two columns (tests/test_json_schema.py reads them)
+    plain = Motion(Disk.thin(), InitialState(1, 1, -2, theta_dot0=0), dps=8)
+    got = [plain.unit(k) for k in ("energy", "period", "contact_displacement_x2")]
+    assert got == ["M g r", "sqrt(r/g)", "r"], got
     series = _md(capsys, [*argv, "--t", "0,0.5", "--format", "markdown", "--radius", R])
     assert series.endswith(
         "Units: t in s; theta, phi, psi in rad; theta_dot, phi_dot, psi_dot in rad/s; x1, x2 "
