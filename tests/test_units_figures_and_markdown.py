@@ -192,3 +192,19 @@ def test_the_parts_of_a_complex_output_have_its_unit():
     assert mo.unit("rosette_centre_x2") == "m"
     assert mo.unit("drift_velocity_x1") == "m/s"
     assert mo.unit("delta_psi") == "rad" and mo.unit("rotation_number_psi") == "1"
+
+
+def test_steady_markdown_names_the_units(capsys):
+    base = ["steady", "--disk", "euler-toy", "--theta", "1.2", "--dps", "6", "--format", "markdown"]
+    si = _md(capsys, [*base, "--v0", "-40", "--radius", R]).splitlines()[-1]
+    assert si == (
+        "Units: theta in rad; b, v0, spin in rad/s; omega2 in 1/s^2; contact_radius, cm_radius "
+        "in m."
+    ), si
+    plain = _md(capsys, [*base, "--v0", "-3"]).splitlines()[-1]
+    assert plain == (
+        "Units: theta in rad; b, v0, spin in sqrt(g/r); omega2 in g/r; contact_radius, "
+        "cm_radius in r."
+    ), plain
+    critical = _md(capsys, ["steady", "--disk", "thin", "--critical", "--format", "markdown"])
+    assert critical.splitlines()[-1] == "Units: theta in rad; v0_critical in sqrt(g/r).", critical

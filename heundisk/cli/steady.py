@@ -181,13 +181,12 @@ def _units_line(fmt: str, units, G, critical: bool = False) -> str:
         return ""
     rate = "rad/s" if units.is_si else "sqrt(g/r)" if G == 1 else f"sqrt(g/r) with g/r = {G}"
     if critical:
-        text = f"v0_critical in {rate}"
-    elif units.is_si:
-        text = "b, v0, spin in rad/s; omega2 in 1/s^2; contact_radius, cm_radius in m"
-    else:
-        square = "g/r" if G == 1 else "that unit squared"
-        text = f"b, v0, spin in {rate}; omega2 in {square}; contact_radius, cm_radius in r"
-    return f"\nUnits: theta in rad; {text}.\n"
+        return units_line({"theta": "rad", "v0_critical": rate})
+    square = "1/s^2" if units.is_si else "g/r" if G == 1 else "that unit squared"
+    length = "m" if units.is_si else "r"
+    of = {"theta": "rad", "b": rate, "v0": rate, "omega2": square}
+    of |= {"contact_radius": length, "cm_radius": length, "spin": rate}
+    return units_line(of)
 
 
 def _bifurcation(args: argparse.Namespace, disk, units, G, meta: dict) -> int:

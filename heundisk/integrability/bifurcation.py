@@ -260,11 +260,9 @@ def bifurcation(
     check_dps(dps)
     units = check_units(units)
     if b_max is None or v0_max is None:
+        # 4 sqrt(g/r) in the rate unit of `units` (the unit's factor, rounded to 12 digits)
         with mpmath.workdps(20):
-            top = mpmath.nstr(
-                4 * mpmath.sqrt(units.g_over_r.numerator) / mpmath.sqrt(units.g_over_r.denominator),
-                12,
-            )
+            top = mpmath.nstr(4 * units.factor("rate", dps=20), 12)
         b_max = top if b_max is None else b_max
         v0_max = top if v0_max is None else v0_max
     if not isinstance(points, int) or points < 2 or points > 10_000:
